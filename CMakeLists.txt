@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(skillagents VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SA_OPENMP "Parallelise env stepping and training with OpenMP" ON)
+option(SA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(SA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(mujoco REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(glfw3 QUIET)
+if(SA_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+# One library target per component folder (DESIGN.md). Headers are included by their path
+# from the repository root, e.g. #include "envs/vec_env.h".
+function(sa_library name)
+  add_library(${name} ${ARGN})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+function(sa_openmp target)
+  if(SA_OPENMP)
+    target_link_libraries(${target} PUBLIC OpenMP::OpenMP_CXX)
+    target_compile_definitions(${target} PUBLIC SA_HAVE_OPENMP=1)
+  endif()
+endfunction()
+
+# Component order follows the dependency direction; folders not yet present are skipped.
+set(SA_COMPONENTS common policies envs ppo export skills robots render)
+foreach(dir IN LISTS SA_COMPONENTS)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(cli)
+
+enable_testing()
+add_subdirectory(tests)
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

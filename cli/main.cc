@@ -1,0 +1,82 @@
+// The `skillagent` command: exit 0 ok, 1 the job failed, 2 bad input (usage, config, file).
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "cli/verb.h"
+#include "common/config.h"
+
+namespace sa::cli {
+
+std::vector<Verb>& VerbRegistry() {
+  static std::vector<Verb> verbs;
+  return verbs;
+}
+
+std::vector<double> ParseNumberList(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      size_t used = 0;
+      double v = std::stod(item, &used);
+      if (used != item.size()) throw std::invalid_argument(item);
+      out.push_back(v);
+    } catch (const std::exception&) {
+      throw InputError(option + ": '" + item + "' is not a number");
+    }
+  }
+  return out;
+}
+
+}  // namespace sa::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"skillagent: train, evaluate, export and run force-feedback skill agents"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "skillagent 0.1.0");
+  auto verbs = sa::cli::VerbRegistry();
+  std::sort(verbs.begin(), verbs.end(), [](auto& a, auto& b) { return a.name < b.name; });
+  // A name "parent child" (e.g. "bench env") nests the verb under the parent subcommand.
+  for (auto& v : verbs) {
+    auto space = v.name.find(' ');
+    if (space == std::string::npos) {
+      v.setup(app);
+      continue;
+    }
+    std::string parent = v.name.substr(0, space);
+    CLI::App* sub = nullptr;
+    try {
+      sub = app.get_subcommand(parent);
+    } catch (const CLI::OptionNotFound&) {
+      sub = app.add_subcommand(parent, parent == "bench" ? "Benchmarks (speed and memory; never tests)"
+                                                         : parent);
+      sub->require_subcommand(1);
+    }
+    v.setup(*sub);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const sa::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const sa::JobFailed& e) {
+    std::cerr << "failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "failed: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,1 @@
+sa_test(common_test config_test.cc LIBS sa_common)
