@@ -1,0 +1,20 @@
+// Creating environments from their YAML config (configs/envs/*.yaml).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "envs/env.h"
+
+namespace sa::envs {
+
+/// Creates `n` independent environments from an env config file. The config is parsed strictly
+/// once (InputError naming file:line:key on bad input); the MJCF is compiled once and copied.
+std::vector<std::unique_ptr<Env>> MakeEnvs(const std::string& config_path, int n);
+
+/// The config file's resolved content (every key with its value, defaults filled in) as YAML
+/// text, for saving beside runs and inside policy files.
+std::string ResolvedEnvConfigYaml(const std::string& config_path);
+
+}  // namespace sa::envs
