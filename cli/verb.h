@@ -33,5 +33,7 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
 
 }  // namespace sa::cli
 
+#define SA_VERB_CONCAT_(a, b) a##b
+#define SA_VERB_CONCAT(a, b) SA_VERB_CONCAT_(a, b)
 #define SA_REGISTER_VERB(name, fn) \
-  static const ::sa::cli::VerbRegistrar sa_verb_registrar_##fn(name, fn)
+  static const ::sa::cli::VerbRegistrar SA_VERB_CONCAT(sa_verb_registrar_, __COUNTER__)(name, fn)
