@@ -1,5 +1,6 @@
 file(GLOB verb_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verb_*.cc)
-add_executable(skillagent main.cc ${verb_sources})
+file(GLOB helper_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_common.cc)
+add_executable(skillagent main.cc ${verb_sources} ${helper_sources})
 target_include_directories(skillagent PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(skillagent PRIVATE sa_common CLI11::CLI11 mujoco::mujoco)
 # Link every component library that exists.

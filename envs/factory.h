@@ -18,3 +18,12 @@ std::vector<std::unique_ptr<Env>> MakeEnvs(const std::string& config_path, int n
 std::string ResolvedEnvConfigYaml(const std::string& config_path);
 
 }  // namespace sa::envs
+
+#include "envs/env_config.h"
+
+namespace sa::envs {
+
+/// Creates `n` environments from an already parsed (and possibly modified) config.
+std::vector<std::unique_ptr<Env>> MakeEnvs(const EnvConfig& config, int n);
+
+}  // namespace sa::envs

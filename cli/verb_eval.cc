@@ -1,0 +1,67 @@
+// `skillagent eval`: evaluate a controller (a baseline or a trained policy) on an env config over
+// a fixed set of episodes; a table to stdout, --json for machines, --report for people.
+#include <cstdio>
+#include <iostream>
+
+#include "cli/eval_common.h"
+#include "cli/verb.h"
+#include "common/config.h"
+#include "common/json.h"
+#include "envs/baselines.h"
+#include "envs/evaluate.h"
+
+namespace sa::cli {
+namespace {
+
+struct EvalArgs {
+  std::string env;
+  std::string controller = "classical";
+  std::string checkpoint, policy;
+  int episodes = 500;
+  int64_t seed = 12345;
+  int threads = 2;
+  double error_deg = -1;
+  std::string json, report;
+};
+
+void RunEval(const EvalArgs& a) {
+  if (a.episodes < 1) throw InputError("--episodes: must be at least 1");
+  if (a.threads < 1) throw InputError("--threads: must be at least 1");
+  envs::EnvConfig cfg = envs::LoadEnvConfig(a.env);
+  if (a.error_deg >= 0) cfg.common.fixed_error_deg = a.error_deg;
+  std::unique_ptr<envs::Controller> ctrl = MakeController(cfg, a.controller, a.checkpoint, a.policy);
+  envs::EvalOptions opt;
+  opt.episodes = a.episodes;
+  opt.seed = static_cast<uint64_t>(a.seed);
+  opt.threads = a.threads;
+  std::fprintf(stderr, "eval: %s, %s, %d episodes, seed %lld, %d threads\n",
+               cfg.common.skill.c_str(), ctrl->name().c_str(), a.episodes,
+               static_cast<long long>(a.seed), a.threads);
+  envs::EvalResult res = envs::Evaluate(cfg, *ctrl, opt);
+  PrintSummaryTable({res});
+  if (!a.json.empty()) WriteJson(a.json, envs::SummaryJson(res));
+  if (!a.report.empty()) WriteReport(a.report, a.env, cfg, *ctrl, res, a.threads);
+}
+
+void SetupEval(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  auto* cmd = app.add_subcommand("eval", "Evaluate a controller or a trained policy on an env");
+  cmd->add_option("--env", args->env, "Env config (configs/envs/*.yaml)")->required();
+  cmd->add_option("--controller", args->controller,
+                  "Baseline: open-loop, classical or direction-only");
+  cmd->add_option("--checkpoint", args->checkpoint, "Trained run folder or checkpoint file");
+  cmd->add_option("--policy", args->policy, "Policy file (.h5)");
+  cmd->add_option("--episodes", args->episodes, "Number of episodes");
+  cmd->add_option("--seed", args->seed, "Evaluation seed (episode k is drawn from (seed, k))");
+  cmd->add_option("--threads", args->threads, "Worker threads");
+  cmd->add_option("--error-deg", args->error_deg,
+                  "Fix the demonstration error angle (degrees) instead of drawing it");
+  cmd->add_option("--json", args->json, "Write the metrics as JSON to FILE ('-' for stdout)");
+  cmd->add_option("--report", args->report, "Write an HTML report with plots to DIR");
+  cmd->callback([args] { RunEval(*args); });
+}
+
+}  // namespace
+}  // namespace sa::cli
+
+SA_REGISTER_VERB("eval", sa::cli::SetupEval);

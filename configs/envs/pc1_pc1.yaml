@@ -1,0 +1,38 @@
+# PC1-PC1 (wipe), paper section 4.2-4.3. Units in key names.
+skill: PC1-PC1
+model: ../../models/training/pc1_pc1.xml
+sim:
+  timestep_s: 0.005
+  substeps: 10
+episode:
+  max_steps: 80          # t_max
+  step_m: 0.005
+  ramp_steps: 3
+  settle_s: 0.15
+hand:
+  weld_stiffness_n_per_m: 5000
+  weld_damping_ratio_s: 0.02
+  wrist_stiffness_nm_per_rad: 1250
+  impedance_d: 0.9
+contact:
+  stiffness_n_per_m: [3000, 8000]     # a soft wiping pad
+  damping_ratio_s: 0.002
+  friction: [0.2, 0.4]
+observation:
+  noise_floor_n: 0.5
+  f_step_n: 1.0
+randomisation:
+  max_error_deg: 10
+  surface_tilt_deg: [0, 10]
+  initial_force_n: [1, 4]
+thresholds:
+  delta_zero_n: 0.5       # F-u below: detached
+  delta_collision_n: 26   # informational: f_desk > f_max is the paper's overforce test
+  safety_stop_n: 400
+  target_force_n: 10      # f_c
+  f_max: 15
+action:
+  dn_max_m: 0.003
+classical:
+  kp_m_per_n: 0.0002
+  ki_m_per_n: 0.00004

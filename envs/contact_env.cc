@@ -1,0 +1,100 @@
+#include "envs/contact_env.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sa::envs {
+
+ContactEnv::ContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
+    : cfg_(cfg), model_(CopyModel(base.get())) {
+  model_->opt.timestep = cfg_.common.timestep_s;
+  data_ = mj_makeData(model_.get());
+  hand_.Bind(model_.get());
+  spec_.name = cfg_.common.skill;
+  spec_.max_steps = cfg_.common.max_steps;
+}
+
+ContactEnv::~ContactEnv() { mj_deleteData(data_); }
+
+void ContactEnv::BeginEpisode(uint64_t seed) {
+  rng_.seed(seed);
+  mj_resetData(model_.get(), data_);
+  metrics_ = EpisodeMetrics();
+  t_ = 0;
+  sum_abs_force_ = 0;
+  penalty_ = false;
+  trace_.clear();
+  SetWeld(model_.get(), hand_.grip_eq(), cfg_.common.weld_stiffness_n_per_m,
+          cfg_.common.weld_stiffness_n_per_m * cfg_.common.weld_damping_ratio_s,
+          cfg_.common.impedance_d, cfg_.common.wrist_stiffness_nm_per_rad);
+}
+
+double ContactEnv::Uniform(double lo, double hi) {
+  // 53 random bits -> [0, 1): identical on every platform (unlike std distributions).
+  const double u = static_cast<double>(rng_() >> 11) * (1.0 / 9007199254740992.0);
+  return lo + (hi - lo) * u;
+}
+
+double ContactEnv::DrawErrorRad() {
+  const double deg = cfg_.common.fixed_error_deg >= 0 ? cfg_.common.fixed_error_deg
+                                                       : Uniform(0, cfg_.common.max_error_deg);
+  metrics_.error_angle_deg = deg;
+  return deg * M_PI / 180.0;
+}
+
+void ContactEnv::Settle() {
+  const int n = static_cast<int>(std::lround(cfg_.common.settle_s / model_->opt.timestep));
+  for (int i = 0; i < n; ++i) mj_step(model_.get(), data_);
+}
+
+double ContactEnv::StepLength(int t) const {
+  const int ramp = cfg_.common.ramp_steps;
+  if (t < ramp) return cfg_.common.step_m * (t + 1) / (ramp + 1);
+  return cfg_.common.step_m;
+}
+
+double ContactEnv::ObserveForce(const Vec3& f, double* fhat) const {
+  const double mag = f.norm();
+  for (int i = 0; i < 3; ++i) fhat[i] = mag > cfg_.common.noise_floor_n ? f[i] / mag : 0.0;
+  return std::floor(mag / cfg_.common.f_step_n);
+}
+
+void ContactEnv::RecordStep(const Vec3& f, double f_normal, const Vec3& dir_est,
+                            const Vec3& dir_true) {
+  const double mag = f.norm();
+  ++t_;
+  sum_abs_force_ += mag;
+  metrics_.steps = t_;
+  metrics_.mean_abs_force_n = sum_abs_force_ / t_;
+  metrics_.peak_force_n = std::max(metrics_.peak_force_n, mag);
+  if (!record_trace_) return;
+  StepTrace s;
+  const Vec3 p = hand_.ToolPos(data_);
+  for (int i = 0; i < 3; ++i) {
+    s.f_world[i] = f[i];
+    s.dir_est[i] = dir_est[i];
+    s.dir_true[i] = dir_true[i];
+    s.hand_pos[i] = p[i];
+  }
+  s.f_normal_n = f_normal;
+  trace_.push_back(s);
+}
+
+void ContactEnv::FirePenalty(const std::string& reason) {
+  if (penalty_) return;
+  penalty_ = true;
+  metrics_.overforce = true;
+  metrics_.failure = reason + " at step " + std::to_string(t_);
+}
+
+void ContactEnv::EndEpisode(bool success) {
+  metrics_.success = success && !penalty_;
+  if (!metrics_.success && metrics_.failure.empty()) metrics_.failure = "goal not reached";
+}
+
+double ContactEnv::SeriesStiffness(double k_contact) const {
+  const double kw = cfg_.common.weld_stiffness_n_per_m;
+  return 1.0 / (1.0 / kw + 1.0 / k_contact);
+}
+
+}  // namespace sa::envs

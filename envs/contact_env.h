@@ -1,0 +1,66 @@
+// Shared base of the three contact-skill environments: episode bookkeeping, randomisation draws,
+// the observed force (unit vector and coarse magnitude, paper section 4.2), metrics and traces.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <random>
+
+#include "envs/env.h"
+#include "envs/env_config.h"
+#include "envs/scene.h"
+
+namespace sa::envs {
+
+class ContactEnv : public Env {
+ public:
+  ContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
+  ~ContactEnv() override;
+  ContactEnv(const ContactEnv&) = delete;
+  ContactEnv& operator=(const ContactEnv&) = delete;
+
+  const EnvSpec& spec() const override { return spec_; }
+  EpisodeMetrics Metrics() const override { return metrics_; }
+  const mjModel* model() const { return model_.get(); }
+  mjData* data() const { return data_; }
+  const EnvConfig& config() const { return cfg_; }
+
+ protected:
+  /// Resets physics, metrics and the RNG for an episode drawn from `seed`.
+  void BeginEpisode(uint64_t seed);
+  double Uniform(double lo, double hi);
+  double Uniform(const Range& r) { return Uniform(r.first, r.second); }
+  /// The demonstration error angle of this episode, radians (uniform up to the maximum).
+  double DrawErrorRad();
+  /// Simulates `settle_s` with the target at rest so the first observation comes from motion.
+  void Settle();
+  /// Step length of control step t (0-based) with the start-up speed ramp.
+  double StepLength(int t) const;
+  /// Writes the unit force (zero below the noise floor) into fhat and returns floor(|f|/f_step).
+  double ObserveForce(const Vec3& f, double* fhat) const;
+  /// Updates per-step metrics (|f| mean and peak) and the trace.
+  void RecordStep(const Vec3& f_world, double f_normal, const Vec3& dir_est, const Vec3& dir_true);
+  /// Marks the first penalty of the episode.
+  void FirePenalty(const std::string& reason);
+  /// Ends the episode's metrics (success, step count).
+  void EndEpisode(bool success);
+  /// Effective stiffness of the hand weld and a contact in series, N/m.
+  double SeriesStiffness(double k_contact) const;
+
+  EnvConfig cfg_;
+  EnvSpec spec_;
+  std::shared_ptr<mjModel> model_;  // per-env copy: randomised per episode
+  mjData* data_ = nullptr;
+  Hand hand_;
+  std::mt19937_64 rng_;
+  EpisodeMetrics metrics_;
+  int t_ = 0;
+  double sum_abs_force_ = 0;
+  bool penalty_ = false;
+};
+
+/// Builds the env for the config's skill.
+std::unique_ptr<Env> MakeContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
+
+}  // namespace sa::envs

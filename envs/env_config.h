@@ -1,0 +1,96 @@
+// Env configs (configs/envs/*.yaml): plain structs with defaults, read strictly.
+#pragma once
+
+#include <string>
+#include <utility>
+
+#include "common/config.h"
+
+namespace sa::envs {
+
+using Range = std::pair<double, double>;
+
+/// Settings every contact-skill scene shares (paper section 4.2).
+struct CommonConfig {
+  std::string skill;            // "PR-PR", "RV-RV", "PC1-PC1"
+  std::string model_path;       // MJCF, resolved relative to the config file
+  double timestep_s = 0.005;    // physics dt
+  int substeps = 10;            // physics steps per control step (control period = dt * substeps)
+  int max_steps = 40;           // episode time-out, control steps
+  double step_m = 0.005;        // displacement per control step along the motion direction
+  int ramp_steps = 3;           // speed ramp 1/4, 1/2, 3/4 over the first steps
+  double settle_s = 0.1;        // rest before the first observation (no teleported forces)
+  // Hand: free body welded to the mocap target (hardware compliance).
+  double weld_stiffness_n_per_m = 5000;
+  double weld_damping_ratio_s = 0.02;  // C/K
+  double wrist_stiffness_nm_per_rad = 1250;
+  double impedance_d = 0.9;
+  // Contact spring-damper, per contact point, drawn per episode.
+  Range contact_stiffness_n_per_m{20000, 20000};
+  double contact_damping_ratio_s = 0.002;  // C/K
+  Range friction{0.3, 0.3};
+  // Observation (paper section 4.2): unit force, zero below the noise floor; floor(|f|/f_step).
+  double noise_floor_n = 0.5;
+  double f_step_n = 1.0;
+  // Demonstration error: the observed direction is the true one tilted by an angle drawn
+  // uniformly in [0, max_error_deg] about a random perpendicular axis.
+  double max_error_deg = 15;
+  double fixed_error_deg = -1;  // >= 0: always this error (sweeps); set by the evaluator
+  // Thresholds of the skill's conditions (skills/ library): delta-zero, delta-collision.
+  double delta_zero_n = 0.5;
+  double delta_collision_n = 20;
+  double safety_stop_n = 400;  // episode aborted (failure) above this |f|: protects the physics
+};
+
+struct PrPrConfig {
+  bool direction_only = false;  // action: direction_only (paper's exact action) or direction_and_yield
+  double dc_max = 0.05;         // |dc| per component at action 1
+  double yield_max_m = 0.005;   // lateral yield per component at action 1 (norm clamped to step_m)
+  Range axis_tilt_deg{0, 10};   // channel pose: true axis tilted from +x
+  Range clearance_m{0, 0.001};  // radial clearance between peg and channel
+  double goal_fraction = 0.9;   // success: travel along the true axis >= this x commanded travel
+};
+
+struct RvRvConfig {
+  bool direction_only = false;
+  double dc_max = 0.05;
+  double yield_max_m = 0.005;
+  Range radius_m{0.4, 0.6};           // hinge to handle
+  Range hinge_damping_nms{0.5, 2.0};  // N m s/rad
+  double goal_angle_deg = 60;
+};
+
+struct Pc1Pc1Config {
+  double target_force_n = 10;   // f_c
+  double dn_max_m = 0.003;      // displacement along the observed normal at action 1
+  int f_max = 15;               // overforce when floor(|df|/f_step) > f_max (paper's f_max)
+  Range surface_tilt_deg{0, 10};
+  Range initial_force_n{1, 4};  // pre-state PC1: already in contact
+};
+
+/// The classical baselines' gains (tuned by `skillagent tune`, stored with the search result).
+struct ClassicalConfig {
+  double direction_gain = 0.02;       // dc = k (fhat - (fhat.c) c)
+  double lateral_gain_m_per_n = 1e-4; // dp_lat = g f_perp
+  double dead_band_n = 0.5;
+  double kp_m_per_n = 2e-4;           // PC1-PC1 PI on d_n
+  double ki_m_per_n = 4e-5;
+  std::string tuned;                  // the grid search's summary (informational)
+};
+
+struct EnvConfig {
+  std::string file;
+  CommonConfig common;
+  PrPrConfig pr_pr;
+  RvRvConfig rv_rv;
+  Pc1Pc1Config pc1;
+  ClassicalConfig classical;
+};
+
+/// Reads an env config strictly (InputError naming file:line:column and key).
+EnvConfig LoadEnvConfig(const std::string& path);
+EnvConfig ParseEnvConfig(const std::string& yaml_text, const std::string& name);
+/// Every key with its resolved value, as YAML.
+std::string EnvConfigToYaml(const EnvConfig& c);
+
+}  // namespace sa::envs

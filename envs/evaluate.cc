@@ -1,0 +1,112 @@
+#include "envs/evaluate.h"
+
+#include <algorithm>
+#include <cmath>
+#ifdef SA_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+#include "envs/factory.h"
+#include "envs/vec_env.h"
+
+namespace sa::envs {
+
+EvalResult Evaluate(const EnvConfig& cfg, const Controller& controller, const EvalOptions& opt) {
+  const int threads = std::max(1, std::min(opt.threads, opt.episodes));
+  auto envs = MakeEnvs(cfg, threads);
+  std::vector<std::unique_ptr<Controller>> ctrls;
+  for (int i = 0; i < threads; ++i) ctrls.push_back(controller.Clone());
+  EvalResult res;
+  res.env = cfg.common.skill;
+  res.controller = controller.name();
+  res.options = opt;
+  res.episodes.resize(opt.episodes);
+  res.traces.resize(std::min(opt.trace_episodes, opt.episodes));
+  const EnvSpec& spec = envs[0]->spec();
+
+#ifdef SA_HAVE_OPENMP
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+#endif
+  for (int k = 0; k < opt.episodes; ++k) {
+    int tid = 0;
+#ifdef SA_HAVE_OPENMP
+    tid = omp_get_thread_num();
+#endif
+    Env& env = *envs[tid];
+    Controller& ctrl = *ctrls[tid];
+    std::vector<double> obs(spec.obs_dim), act(spec.act_dim);
+    const bool trace = k < static_cast<int>(res.traces.size());
+    env.set_record_trace(trace);
+    env.Reset(EpisodeSeed(opt.seed, 0, k), obs.data());
+    ctrl.Reset();
+    for (int t = 0; t < spec.max_steps; ++t) {
+      ctrl.Act(obs.data(), act.data());
+      StepResult r = env.Step(act.data(), obs.data());
+      if (r.terminated || r.truncated) break;
+    }
+    res.episodes[k] = env.Metrics();
+    if (trace) res.traces[k] = env.trace();
+  }
+  res.summary = Summarise(cfg.common.skill, res.episodes);
+  return res;
+}
+
+EvalSummary Summarise(const std::string& skill, const std::vector<EpisodeMetrics>& eps) {
+  EvalSummary s;
+  s.episodes = static_cast<int>(eps.size());
+  if (eps.empty()) return s;
+  double steps = 0, force_sum = 0, sq_err = 0, dir_err = 0;
+  int success = 0, detached = 0, over = 0;
+  std::vector<double> peaks;
+  for (const auto& e : eps) {
+    success += e.success;
+    detached += e.detached;
+    over += e.overforce;
+    steps += e.steps;
+    force_sum += e.mean_abs_force_n * e.steps;
+    if (std::isfinite(e.force_rmse_n)) sq_err += e.force_rmse_n * e.force_rmse_n * e.steps;
+    if (std::isfinite(e.final_dir_error_deg)) dir_err += e.final_dir_error_deg;
+    peaks.push_back(e.peak_force_n);
+    s.mean_return += e.episode_return;
+  }
+  const double n = static_cast<double>(eps.size());
+  s.success_rate = success / n;
+  s.mean_abs_force_n = steps > 0 ? force_sum / steps : 0;
+  std::sort(peaks.begin(), peaks.end());
+  s.p95_peak_force_n = peaks[std::min(peaks.size() - 1, static_cast<size_t>(std::ceil(0.95 * n)) - 1)];
+  s.overforce_rate = over / n;
+  s.mean_return /= n;
+  s.mean_steps = steps / n;
+  if (skill == "PC1-PC1") {
+    s.force_rmse_n = steps > 0 ? std::sqrt(sq_err / steps) : 0;
+    s.detach_rate = detached / n;
+  } else {
+    s.final_dir_error_deg = dir_err / n;
+  }
+  return s;
+}
+
+Json SummaryJson(const EvalResult& r) {
+  const EvalSummary& s = r.summary;
+  Json j;
+  j["env"] = r.env;
+  j["controller"] = r.controller;
+  j["episodes"] = s.episodes;
+  j["seed"] = static_cast<int64_t>(r.options.seed);
+  j["success_rate"] = s.success_rate;
+  j["mean_abs_force_n"] = s.mean_abs_force_n;
+  j["p95_peak_force_n"] = s.p95_peak_force_n;
+  if (r.env == "PC1-PC1") {
+    j["force_rmse_n"] = s.force_rmse_n;
+    j["detach_rate"] = s.detach_rate;
+    j["overforce_rate"] = s.overforce_rate;
+  } else {
+    j["final_dir_error_deg"] = s.final_dir_error_deg;
+    j["penalty_rate"] = s.overforce_rate;
+  }
+  j["mean_return"] = s.mean_return;
+  j["mean_steps"] = s.mean_steps;
+  return j;
+}
+
+}  // namespace sa::envs

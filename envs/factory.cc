@@ -1,0 +1,34 @@
+#include "envs/factory.h"
+
+#include "envs/contact_env.h"
+#include "envs/pc1_pc1.h"
+#include "envs/pr_pr.h"
+#include "envs/rv_rv.h"
+
+namespace sa::envs {
+
+std::unique_ptr<Env> MakeContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base) {
+  const std::string& s = cfg.common.skill;
+  if (s == "PR-PR") return std::make_unique<PrPrEnv>(cfg, base);
+  if (s == "RV-RV") return std::make_unique<RvRvEnv>(cfg, base);
+  if (s == "PC1-PC1") return std::make_unique<Pc1Pc1Env>(cfg, base);
+  throw InputError(cfg.file + ": unknown skill '" + s + "'");
+}
+
+std::vector<std::unique_ptr<Env>> MakeEnvs(const EnvConfig& config, int n) {
+  std::shared_ptr<const mjModel> base = LoadModel(config.common.model_path);
+  std::vector<std::unique_ptr<Env>> envs;
+  envs.reserve(n);
+  for (int i = 0; i < n; ++i) envs.push_back(MakeContactEnv(config, base));
+  return envs;
+}
+
+std::vector<std::unique_ptr<Env>> MakeEnvs(const std::string& config_path, int n) {
+  return MakeEnvs(LoadEnvConfig(config_path), n);
+}
+
+std::string ResolvedEnvConfigYaml(const std::string& config_path) {
+  return EnvConfigToYaml(LoadEnvConfig(config_path));
+}
+
+}  // namespace sa::envs

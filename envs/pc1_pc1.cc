@@ -1,0 +1,117 @@
+#include "envs/pc1_pc1.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sa::envs {
+
+Pc1Pc1Env::Pc1Pc1Env(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
+    : ContactEnv(cfg, base) {
+  const mjModel* m = model_.get();
+  surface_body_ = BodyId(m, "surface");
+  board_geom_ = GeomId(m, "board");
+  pad_geom_ = GeomId(m, "pad");
+  spec_.obs_dim = 10;
+  spec_.obs_names = {"n_x", "n_y", "n_z", "d_x", "d_y", "d_z", "dfhat_x", "dfhat_y", "dfhat_z",
+                     "f_desk"};
+  spec_.act_dim = 1;
+  spec_.act_names = {"d_n"};
+}
+
+void Pc1Pc1Env::Reset(uint64_t episode_seed, double* obs) {
+  BeginEpisode(episode_seed);
+  mjModel* m = model_.get();
+  const CommonConfig& cc = cfg_.common;
+
+  // Surface pose: the true normal is +z tilted by a drawn angle.
+  const double tilt = Uniform(cfg_.pc1.surface_tilt_deg) * M_PI / 180.0;
+  n_true_ = TiltAbout(Vec3::UnitZ(), tilt, Uniform(0, 2 * M_PI));
+  const Quat q_surface = Quat::FromTwoVectors(Vec3::UnitZ(), n_true_);
+  m->body_quat[4 * surface_body_ + 0] = q_surface.w();
+  m->body_quat[4 * surface_body_ + 1] = q_surface.x();
+  m->body_quat[4 * surface_body_ + 2] = q_surface.y();
+  m->body_quat[4 * surface_body_ + 3] = q_surface.z();
+
+  const double k = Uniform(cc.contact_stiffness_n_per_m);
+  const double mu = Uniform(cc.friction);
+  SetGeomContact(m, board_geom_, hand_.tool_body(), k, k * cc.contact_damping_ratio_s,
+                 cc.impedance_d, mu);
+  SetGeomContact(m, pad_geom_, surface_body_, k, k * cc.contact_damping_ratio_s, cc.impedance_d, mu);
+
+  // Pre-state PC1: the pad touches the surface at the origin and the target presses it in by
+  // f_init / K_eff (the end of the previous skill); settling builds the force by real motion.
+  q_cmd_ = q_surface;
+  hand_.Place(m, data_, Vec3::Zero(), q_cmd_);
+  p_cmd_ = -n_true_ * Uniform(cfg_.pc1.initial_force_n) / SeriesStiffness(k);
+  for (int i = 0; i < 3; ++i) data_->mocap_pos[i] = p_cmd_[i];
+  mj_forward(m, data_);
+  Settle();
+
+  // The demonstration: the observed normal (with error) and the wipe direction in its plane.
+  n_obs_ = TiltAbout(n_true_, DrawErrorRad(), Uniform(0, 2 * M_PI));
+  d_ = (Vec3::UnitX() - Vec3::UnitX().dot(n_obs_) * n_obs_).normalized();
+  sum_sq_err_ = 0;
+  Observe(Vec3::Zero(), obs);
+}
+
+double Pc1Pc1Env::ForceErrorSteps(const Vec3& f) const {
+  const Vec3 df = f - cfg_.pc1.target_force_n * n_obs_;
+  return std::floor(df.norm() / cfg_.common.f_step_n);
+}
+
+void Pc1Pc1Env::Observe(const Vec3& f, double* obs) const {
+  for (int i = 0; i < 3; ++i) {
+    obs[i] = n_obs_[i];
+    obs[3 + i] = d_[i];
+  }
+  const Vec3 df = f - cfg_.pc1.target_force_n * n_obs_;
+  ObserveForce(df, obs + 6);
+  obs[9] = std::min(ForceErrorSteps(f), static_cast<double>(cfg_.pc1.f_max + 1));
+}
+
+StepResult Pc1Pc1Env::Step(const double* action, double* obs) {
+  const CommonConfig& cc = cfg_.common;
+  const Pc1Pc1Config& pc = cfg_.pc1;
+  const double dn = std::clamp(action[0], -1.0, 1.0) * pc.dn_max_m;
+  const Vec3 p_next = p_cmd_ + StepLength(t_) * d_ + dn * n_obs_;
+  Vec3 f;
+  hand_.Drive(model_.get(), data_, p_cmd_, q_cmd_, p_next, q_cmd_, cc.substeps, &f, nullptr);
+  p_cmd_ = p_next;
+  const double f_normal_true = f.dot(n_true_);
+  RecordStep(f, f_normal_true, n_obs_, n_true_);
+  const double err = f_normal_true - pc.target_force_n;
+  sum_sq_err_ += err * err;
+  metrics_.force_rmse_n = std::sqrt(sum_sq_err_ / t_);
+
+  // The paper's PC1-PC1 reward: -f_max on overforce (f_desk > f_max, i.e. F-u > delta-collision)
+  // or detachment (F-u < delta-zero); else f_max/2 - f_desk; +f_max/2 when t_max is reached.
+  const double f_desk = ForceErrorSteps(f);
+  const double fu = f.dot(n_obs_);
+  StepResult r;
+  if (f_desk > pc.f_max) {
+    FirePenalty("f_desk > f_max (F-u > delta-collision)");
+    r.reward = -pc.f_max;
+    r.terminated = true;
+  } else if (fu < cc.delta_zero_n) {
+    FirePenalty("F-u < delta-zero (detached)");
+    metrics_.overforce = false;
+    metrics_.detached = true;
+    r.reward = -pc.f_max;
+    r.terminated = true;
+  } else {
+    r.reward = pc.f_max / 2.0 - f_desk;
+    if (t_ >= cc.max_steps) {
+      r.reward += pc.f_max / 2.0;
+      r.terminated = true;
+    }
+  }
+  metrics_.episode_return += r.reward;
+  if (r.terminated) {
+    EndEpisode(t_ >= cc.max_steps);
+    r.success = metrics_.success;
+  }
+  Observe(f, obs);
+  return r;
+}
+
+}  // namespace sa::envs

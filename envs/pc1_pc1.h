@@ -1,0 +1,30 @@
+// PC1-PC1 (wipe, paper section 4.3): the pad, already in contact (pre-state PC1), is wiped along
+// the observed plane while keeping the normal force at f_c. Observation per the paper: observed
+// normal n (3), target displacement direction d (3), unit force error (3), floor(|df|/f_step) (1),
+// where df = f - f_d and f_d = f_0 + (f_c - f_0.n) n (f_0: sensor reading at contact = its bias,
+// zero in simulation). Action: d_n along n added to the step_m tangent step. Reward and
+// termination: the paper's piecewise formula with f_max and f_step.
+#pragma once
+
+#include "envs/contact_env.h"
+
+namespace sa::envs {
+
+class Pc1Pc1Env : public ContactEnv {
+ public:
+  Pc1Pc1Env(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
+  void Reset(uint64_t episode_seed, double* obs) override;
+  StepResult Step(const double* action, double* obs) override;
+
+ private:
+  void Observe(const Vec3& f, double* obs) const;
+  double ForceErrorSteps(const Vec3& f) const;
+
+  int surface_body_, board_geom_, pad_geom_;
+  Vec3 n_true_, n_obs_, d_;
+  Vec3 p_cmd_;
+  Quat q_cmd_;
+  double sum_sq_err_ = 0;
+};
+
+}  // namespace sa::envs

@@ -1,0 +1,135 @@
+#include "envs/pr_pr.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sa::envs {
+
+void DirectionAction::Apply(const double* a, const Vec3& c, double max_norm_m, Vec3* c_new,
+                            Vec3* yield_m) const {
+  const Vec3 dc(a[0] * dc_max, a[1] * dc_max, a[2] * dc_max);
+  Vec3 cn = c + dc;
+  const double n = cn.norm();
+  *c_new = n > 1e-9 ? Vec3(cn / n) : c;  // a correction that cancels c keeps the old direction
+  yield_m->setZero();
+  if (direction_only) return;
+  Vec3 y(a[3] * yield_max_m, a[4] * yield_max_m, a[5] * yield_max_m);
+  y -= y.dot(*c_new) * *c_new;
+  const double yn = y.norm();
+  if (yn > max_norm_m) y *= max_norm_m / yn;
+  *yield_m = y;
+}
+
+namespace {
+constexpr double kPegRadius = 0.01;
+constexpr double kWallHalfThickness = 0.005;
+}  // namespace
+
+PrPrEnv::PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
+    : ContactEnv(cfg, base) {
+  action_.direction_only = cfg_.pr_pr.direction_only;
+  action_.dc_max = cfg_.pr_pr.dc_max;
+  action_.yield_max_m = cfg_.pr_pr.yield_max_m;
+  const mjModel* m = model_.get();
+  channel_body_ = BodyId(m, "channel");
+  const char* walls[4] = {"wall_py", "wall_ny", "wall_pz", "wall_nz"};
+  for (int i = 0; i < 4; ++i) walls_[i] = GeomId(m, walls[i]);
+  pegs_[0] = GeomId(m, "peg_back");
+  pegs_[1] = GeomId(m, "peg_front");
+  spec_.obs_dim = 7;
+  spec_.obs_names = {"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"};
+  spec_.act_dim = action_.dim();
+  spec_.act_names = {"dc_x", "dc_y", "dc_z"};
+  if (!action_.direction_only)
+    spec_.act_names.insert(spec_.act_names.end(), {"yield_x", "yield_y", "yield_z"});
+}
+
+void PrPrEnv::Reset(uint64_t episode_seed, double* obs) {
+  BeginEpisode(episode_seed);
+  mjModel* m = model_.get();
+  const CommonConfig& cc = cfg_.common;
+
+  // Channel pose: the true axis is +x tilted by a drawn angle (scene-geometry randomisation).
+  const double tilt = Uniform(cfg_.pr_pr.axis_tilt_deg) * M_PI / 180.0;
+  axis_ = TiltAbout(Vec3::UnitX(), tilt, Uniform(0, 2 * M_PI));
+  const Quat q_channel = Quat::FromTwoVectors(Vec3::UnitX(), axis_);
+  t_axis_ = q_channel * Vec3::UnitY();
+  u_axis_ = q_channel * Vec3::UnitZ();
+  m->body_quat[4 * channel_body_ + 0] = q_channel.w();
+  m->body_quat[4 * channel_body_ + 1] = q_channel.x();
+  m->body_quat[4 * channel_body_ + 2] = q_channel.y();
+  m->body_quat[4 * channel_body_ + 3] = q_channel.z();
+
+  // Clearance: inner wall faces at +-(peg radius + clearance).
+  const double offset = kPegRadius + Uniform(cfg_.pr_pr.clearance_m) + kWallHalfThickness;
+  m->geom_pos[3 * walls_[0] + 1] = offset;
+  m->geom_pos[3 * walls_[1] + 1] = -offset;
+  m->geom_pos[3 * walls_[2] + 2] = offset;
+  m->geom_pos[3 * walls_[3] + 2] = -offset;
+
+  // Contact spring-damper and friction, the same on both geoms of every pair.
+  const double k = Uniform(cc.contact_stiffness_n_per_m);
+  const double mu = Uniform(cc.friction);
+  const int tool = hand_.tool_body();
+  for (int w : walls_)
+    SetGeomContact(m, w, tool, k, k * cc.contact_damping_ratio_s, cc.impedance_d, mu);
+  for (int p : pegs_)
+    SetGeomContact(m, p, channel_body_, k, k * cc.contact_damping_ratio_s, cc.impedance_d, mu);
+
+  p_start_ = Vec3::Zero();
+  q_cmd_ = q_channel;  // the peg was grasped aligned with the channel
+  p_cmd_ = p_start_;
+  hand_.Place(m, data_, p_cmd_, q_cmd_);
+  mj_forward(m, data_);
+  Settle();
+
+  c_ = TiltAbout(axis_, DrawErrorRad(), Uniform(0, 2 * M_PI));
+  commanded_travel_ = 0;
+  Observe(Vec3::Zero(), obs);
+}
+
+void PrPrEnv::Observe(const Vec3& f, double* obs) const {
+  for (int i = 0; i < 3; ++i) obs[i] = c_[i];
+  obs[6] = std::min(ObserveForce(f, obs + 3), 100.0);
+}
+
+StepResult PrPrEnv::Step(const double* action, double* obs) {
+  const CommonConfig& cc = cfg_.common;
+  const double len = StepLength(t_);
+  Vec3 c_new, yield;
+  action_.Apply(action, c_, len, &c_new, &yield);
+  const Vec3 p_next = p_cmd_ + len * c_new + yield;
+  Vec3 f;
+  hand_.Drive(model_.get(), data_, p_cmd_, q_cmd_, p_next, q_cmd_, cc.substeps, &f, nullptr);
+  p_cmd_ = p_next;
+  c_ = c_new;
+  commanded_travel_ += len;
+  RecordStep(f, f.norm(), c_, axis_);
+
+  // PR-PR penalties (paper 4.3): F-t > delta-collision or F-u > delta-collision.
+  const double ft = std::fabs(f.dot(t_axis_)), fu = std::fabs(f.dot(u_axis_));
+  if (ft > cc.delta_collision_n) FirePenalty("F-t > delta-collision");
+  if (fu > cc.delta_collision_n) FirePenalty("F-u > delta-collision");
+
+  StepResult r;
+  r.reward = -f.norm();
+  metrics_.episode_return += r.reward;
+  metrics_.final_dir_error_deg = AngleDeg(c_, axis_);
+  if (f.norm() > cc.safety_stop_n) {
+    r.terminated = true;
+    FirePenalty("safety stop |f| > " + std::to_string(static_cast<int>(cc.safety_stop_n)) + " N");
+  } else if (t_ >= cc.max_steps) {
+    r.truncated = true;
+  }
+  if (r.terminated || r.truncated) {
+    const double travel = (hand_.ToolPos(data_) - p_start_).dot(axis_);
+    if (!penalty_ && travel < cfg_.pr_pr.goal_fraction * commanded_travel_)
+      metrics_.failure = "travel " + std::to_string(travel) + " m < goal";
+    EndEpisode(travel >= cfg_.pr_pr.goal_fraction * commanded_travel_);
+    r.success = metrics_.success;
+  }
+  Observe(f, obs);
+  return r;
+}
+
+}  // namespace sa::envs

@@ -1,0 +1,120 @@
+#include "envs/rv_rv.h"
+
+#include <cmath>
+
+namespace sa::envs {
+
+namespace {
+constexpr double kHandleOffsetY = -0.06;  // handle stands off the door plate (models/training/rv_rv.xml)
+}
+
+RvRvEnv::RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
+    : ContactEnv(cfg, base) {
+  action_.direction_only = cfg_.rv_rv.direction_only;
+  action_.dc_max = cfg_.rv_rv.dc_max;
+  action_.yield_max_m = cfg_.rv_rv.yield_max_m;
+  const mjModel* m = model_.get();
+  door_body_ = BodyId(m, "door");
+  grasp_eq_ = EqId(m, "grasp");
+  const int hinge = mj_name2id(m, mjOBJ_JOINT, "hinge");
+  if (hinge < 0) throw InputError("model has no joint 'hinge'");
+  hinge_qpos_ = m->jnt_qposadr[hinge];
+  hinge_dof_ = m->jnt_dofadr[hinge];
+  spec_.obs_dim = 7;
+  spec_.obs_names = {"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"};
+  spec_.act_dim = action_.dim();
+  spec_.act_names = {"dc_x", "dc_y", "dc_z"};
+  if (!action_.direction_only)
+    spec_.act_names.insert(spec_.act_names.end(), {"yield_x", "yield_y", "yield_z"});
+}
+
+double RvRvEnv::OpeningDeg() const { return -data_->qpos[hinge_qpos_] * 180.0 / M_PI; }
+
+void RvRvEnv::DoorFrame(Vec3* tangent, Vec3* radial) const {
+  // Handle at h = Rz(theta) (r, y0, 0); opening turns theta negative: tangent = -(z x h)/|.|.
+  const double th = data_->qpos[hinge_qpos_];
+  const Vec3 h(radius_ * std::cos(th) - kHandleOffsetY * std::sin(th),
+               radius_ * std::sin(th) + kHandleOffsetY * std::cos(th), 0);
+  *radial = h.normalized();
+  *tangent = -Vec3::UnitZ().cross(*radial);
+}
+
+void RvRvEnv::Reset(uint64_t episode_seed, double* obs) {
+  BeginEpisode(episode_seed);
+  mjModel* m = model_.get();
+  const CommonConfig& cc = cfg_.common;
+  radius_ = Uniform(cfg_.rv_rv.radius_m);
+  m->dof_damping[hinge_dof_] = Uniform(cfg_.rv_rv.hinge_damping_nms);
+
+  // The grasp: the tool is welded to the door at the handle; relpose = door origin in the tool
+  // frame (eq_data: anchor 3, relpose pos 3, relpose quat 4, torquescale).
+  mjtNum* eq = m->eq_data + mjNEQDATA * grasp_eq_;
+  eq[3] = -radius_;
+  eq[4] = -kHandleOffsetY;
+  eq[5] = 0;
+  eq[6] = 1;
+  eq[7] = eq[8] = eq[9] = 0;
+  const double k = Uniform(cc.contact_stiffness_n_per_m);
+  SetWeld(m, grasp_eq_, k, k * cc.contact_damping_ratio_s, cc.impedance_d, k / 4);
+
+  p_cmd_ = Vec3(radius_, kHandleOffsetY, 0);
+  q_cmd_ = Quat::Identity();
+  hand_.Place(m, data_, p_cmd_, q_cmd_);
+  data_->qpos[hinge_qpos_] = 0;
+  mj_forward(m, data_);
+  Settle();
+
+  Vec3 tangent, radial;
+  DoorFrame(&tangent, &radial);
+  c_ = TiltAbout(tangent, DrawErrorRad(), Uniform(0, 2 * M_PI));
+  Observe(Vec3::Zero(), obs);
+}
+
+void RvRvEnv::Observe(const Vec3& f, double* obs) const {
+  for (int i = 0; i < 3; ++i) obs[i] = c_[i];
+  obs[6] = std::min(ObserveForce(f, obs + 3), 100.0);
+}
+
+StepResult RvRvEnv::Step(const double* action, double* obs) {
+  const CommonConfig& cc = cfg_.common;
+  const double len = StepLength(t_);
+  Vec3 c_new, yield;
+  action_.Apply(action, c_, len, &c_new, &yield);
+  // The hand turns by the change of direction about the grasp centre (paper section 4.3).
+  const Quat q_next = (Quat::FromTwoVectors(c_, c_new) * q_cmd_).normalized();
+  const Vec3 p_next = p_cmd_ + len * c_new + yield;
+  Vec3 f;
+  hand_.Drive(model_.get(), data_, p_cmd_, q_cmd_, p_next, q_next, cc.substeps, &f, nullptr);
+  p_cmd_ = p_next;
+  q_cmd_ = q_next;
+  c_ = c_new;
+
+  Vec3 tangent, radial;
+  DoorFrame(&tangent, &radial);
+  RecordStep(f, f.norm(), c_, tangent);
+  // RV-RV penalties: F-t (radial, the hinge's constraint) or F-u (along the hinge axis).
+  if (std::fabs(f.dot(radial)) > cc.delta_collision_n) FirePenalty("F-t > delta-collision");
+  if (std::fabs(f.z()) > cc.delta_collision_n) FirePenalty("F-u > delta-collision");
+
+  StepResult r;
+  r.reward = -f.norm();
+  metrics_.episode_return += r.reward;
+  metrics_.final_dir_error_deg = AngleDeg(c_, tangent);
+  const bool goal = OpeningDeg() >= cfg_.rv_rv.goal_angle_deg;
+  if (f.norm() > cc.safety_stop_n) {
+    r.terminated = true;
+    FirePenalty("safety stop |f| > " + std::to_string(static_cast<int>(cc.safety_stop_n)) + " N");
+  } else if (goal) {
+    r.terminated = true;
+  } else if (t_ >= cc.max_steps) {
+    r.truncated = true;
+  }
+  if (r.terminated || r.truncated) {
+    EndEpisode(goal);
+    r.success = metrics_.success;
+  }
+  Observe(f, obs);
+  return r;
+}
+
+}  // namespace sa::envs

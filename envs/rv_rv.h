@@ -1,0 +1,33 @@
+// RV-RV (door, paper section 4.3 "Door-adjust"): the hand, welded to the handle at radius r,
+// opens a hinged door knowing the initial tangent only from the demonstration (with error).
+// Observation and action as PR-PR; the hand's orientation turns with the change of displacement
+// direction about the grasp centre (paper fig. "RV-RV transition") through a soft wrist.
+// Reward -|f|; the episode ends at the goal opening angle (success) or the time-out.
+#pragma once
+
+#include "envs/pr_pr.h"
+
+namespace sa::envs {
+
+class RvRvEnv : public ContactEnv {
+ public:
+  RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
+  void Reset(uint64_t episode_seed, double* obs) override;
+  StepResult Step(const double* action, double* obs) override;
+
+  /// Opening angle of the door, degrees (positive when opening).
+  double OpeningDeg() const;
+
+ private:
+  void Observe(const Vec3& f, double* obs) const;
+  /// Unit tangent of the handle's circle in the opening direction, and the radial unit vector.
+  void DoorFrame(Vec3* tangent, Vec3* radial) const;
+
+  DirectionAction action_;
+  int door_body_, grasp_eq_, hinge_qpos_, hinge_dof_;
+  double radius_ = 0.5;
+  Vec3 c_, p_cmd_;
+  Quat q_cmd_;
+};
+
+}  // namespace sa::envs

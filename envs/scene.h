@@ -1,0 +1,72 @@
+// MuJoCo machinery shared by the contact-skill scenes (paper section 4.2): a position-driven hand
+// (free body welded to a mocap target: the hardware compliance), spring-damper contacts configured
+// in N/m and N s/m, and a wrist force sensor averaged over the substeps of a control step.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+namespace sa::envs {
+
+using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
+
+/// Compiles an MJCF file (load phase; errors are sa::InputError naming the file).
+std::shared_ptr<mjModel> LoadModel(const std::string& mjcf_path);
+std::shared_ptr<mjModel> CopyModel(const mjModel* m);
+
+/// Flat-impedance solref for a spring-damper with static stiffness `k_n_per_m` and damping
+/// `c_ns_per_m` per constraint row, given impedance d and the summed body_invweight0 `a` of the
+/// two bodies (notes/mujoco-2.2.2.md: K = S / ((1-d) A), C = D / ((1-d) A)).
+void SolrefForStiffness(double k_n_per_m, double c_ns_per_m, double d, double a, mjtNum* solref);
+void FlatSolimp(double d, mjtNum* solimp);
+
+/// Sets a geom's contact spring-damper (stiffness per contact point), impedance and friction.
+void SetGeomContact(mjModel* m, int geom, int other_body, double k_n_per_m, double c_ns_per_m,
+                    double d, double friction);
+/// Sets a weld's translational stiffness/damping and its rotational stiffness in N m/rad (2.2.2:
+/// rotational stiffness = torquescale * K / 4 regardless of inertia).
+void SetWeld(mjModel* m, int eq, double k_n_per_m, double c_ns_per_m, double d,
+             double rot_k_nm_per_rad);
+
+int BodyId(const mjModel* m, const char* name);
+int GeomId(const mjModel* m, const char* name);
+int SiteId(const mjModel* m, const char* name);
+int EqId(const mjModel* m, const char* name);
+int SensorAdr(const mjModel* m, const char* name);
+
+/// The hand: free body `hand` welded (eq `grip`) to mocap body `target`; a jointless child `tool`
+/// carries the contact geoms and the F/T site `ft` with sensors `ft_force` / `ft_torque`.
+class Hand {
+ public:
+  void Bind(const mjModel* m);
+  /// Places hand and mocap target at pose (p, q) with zero velocity.
+  void Place(const mjModel* m, mjData* d, const Vec3& p, const Quat& q) const;
+  /// Moves the mocap target linearly from (p0, q0) to (p1, q1) over `substeps` physics steps
+  /// and returns the step means of the wrench the environment exerts on the tool (world frame).
+  void Drive(const mjModel* m, mjData* d, const Vec3& p0, const Quat& q0, const Vec3& p1,
+             const Quat& q1, int substeps, Vec3* f_world, Vec3* tau_world) const;
+  /// Current tool (F/T site) position in the world frame.
+  Vec3 ToolPos(const mjData* d) const;
+  Quat HandQuat(const mjData* d) const;
+  int hand_body() const { return hand_body_; }
+  int tool_body() const { return tool_body_; }
+  int grip_eq() const { return grip_eq_; }
+
+ private:
+  int hand_body_ = -1, tool_body_ = -1, mocap_ = -1, ft_site_ = -1, force_adr_ = -1,
+      torque_adr_ = -1, grip_eq_ = -1, qpos_adr_ = -1, qvel_adr_ = -1;
+};
+
+/// Rotates `v` by `angle_rad` about an axis perpendicular to it chosen by `phi` in [0, 2 pi):
+/// the demonstration's direction error (paper section 4.2 domain randomisation).
+Vec3 TiltAbout(const Vec3& v, double angle_rad, double phi);
+/// An orthonormal pair (t, u) perpendicular to unit `s`.
+void Perpendiculars(const Vec3& s, Vec3* t, Vec3* u);
+double AngleDeg(const Vec3& a, const Vec3& b);
+
+}  // namespace sa::envs
