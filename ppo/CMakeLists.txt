@@ -1,0 +1,34 @@
+# The PPO trainer (issue 3). The learner's GEMMs need AVX2/FMA or better to reach their
+# throughput goal; SA_PPO_NATIVE compiles this library for the build machine (-march=native).
+option(SA_PPO_NATIVE "Compile the PPO learner for the build machine's CPU (-march=native)" ON)
+
+set(sa_ppo_sources
+  checkpoint.cc evaluate.cc gae.cc learner.cc model.cc policy_controller.cc running_stats.cc
+  train_config.cc trainer.cc)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run.cc)
+  list(APPEND sa_ppo_sources run.cc)
+endif()
+if(NOT TARGET sa_envs)
+  # Until envs/ has its own target: compile the VecEnv here.
+  list(APPEND sa_ppo_sources ${PROJECT_SOURCE_DIR}/envs/vec_env.cc)
+endif()
+sa_library(sa_ppo ${sa_ppo_sources})
+target_link_libraries(sa_ppo PUBLIC sa_policies sa_common Eigen3::Eigen)
+if(TARGET sa_envs)
+  target_link_libraries(sa_ppo PUBLIC sa_envs)
+endif()
+sa_openmp(sa_ppo)
+# Eigen must not spawn its own threads: the learner parallelises over fixed shards itself.
+target_compile_definitions(sa_ppo PRIVATE EIGEN_DONT_PARALLELIZE)
+if(SA_PPO_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SA_HAS_MARCH_NATIVE)
+  if(SA_HAS_MARCH_NATIVE)
+    # EIGEN_MAX_ALIGN_BYTES=16 keeps Eigen's heap layout (and so its ABI) identical to the other
+    # translation units compiled for baseline x86-64; otherwise a matrix allocated here with
+    # 64-byte alignment and freed elsewhere corrupts the heap.
+    set_source_files_properties(learner.cc PROPERTIES
+      COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized"
+      COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16")
+  endif()
+endif()

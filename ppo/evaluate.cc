@@ -1,0 +1,86 @@
+#include "ppo/evaluate.h"
+
+#include <cmath>
+#include <limits>
+
+#include "envs/vec_env.h"
+#ifdef SA_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+namespace sa::ppo {
+
+std::vector<envs::EpisodeMetrics> RunEpisodes(std::vector<std::unique_ptr<envs::Env>>& envs,
+                                              const envs::Controller& controller, uint64_t seed,
+                                              int episodes) {
+  std::vector<envs::EpisodeMetrics> out(episodes);
+  const int workers = static_cast<int>(envs.size());
+  std::vector<std::unique_ptr<envs::Controller>> ctrls;
+  for (int w = 0; w < workers; ++w) ctrls.push_back(controller.Clone());
+#ifdef SA_HAVE_OPENMP
+#pragma omp parallel num_threads(workers)
+#endif
+  {
+#ifdef SA_HAVE_OPENMP
+    const int w = omp_get_thread_num();
+#else
+    const int w = 0;
+#endif
+    envs::Env& env = *envs[w];
+    envs::Controller& c = *ctrls[w];
+    std::vector<double> obs(env.spec().obs_dim), act(env.spec().act_dim);
+#ifdef SA_HAVE_OPENMP
+#pragma omp for schedule(dynamic)
+#endif
+    for (int j = 0; j < episodes; ++j) {
+      env.Reset(envs::EpisodeSeed(seed, 0, j), obs.data());
+      c.Reset();
+      const int limit = env.spec().max_steps > 0 ? 4 * env.spec().max_steps : 1 << 20;
+      for (int t = 0; t < limit; ++t) {
+        c.Act(obs.data(), act.data());
+        envs::StepResult r = env.Step(act.data(), obs.data());
+        if (r.terminated || r.truncated) break;
+      }
+      out[j] = env.Metrics();
+    }
+  }
+  return out;
+}
+
+EvalSummary Summarize(const std::vector<envs::EpisodeMetrics>& m) {
+  EvalSummary s;
+  s.episodes = static_cast<int>(m.size());
+  if (m.empty()) return s;
+  int n_dir = 0, n_rmse = 0;
+  for (const auto& e : m) {
+    s.mean_reward += e.episode_return;
+    s.mean_ep_length += e.steps;
+    s.success_rate += e.success;
+    s.mean_abs_force_n += e.mean_abs_force_n;
+    s.peak_force_n += e.peak_force_n;
+    s.detach_rate += e.detached;
+    s.overforce_rate += e.overforce;
+    if (std::isfinite(e.final_dir_error_deg)) {
+      s.final_dir_error_deg += e.final_dir_error_deg;
+      ++n_dir;
+    }
+    if (std::isfinite(e.force_rmse_n)) {
+      s.force_rmse_n += e.force_rmse_n;
+      ++n_rmse;
+    }
+  }
+  const double n = static_cast<double>(m.size());
+  s.mean_reward /= n;
+  s.mean_ep_length /= n;
+  s.success_rate /= n;
+  s.mean_abs_force_n /= n;
+  s.peak_force_n /= n;
+  s.detach_rate /= n;
+  s.overforce_rate /= n;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.final_dir_error_deg = n_dir ? s.final_dir_error_deg / n_dir : nan;
+  s.force_rmse_n = n_rmse ? s.force_rmse_n / n_rmse : nan;
+  return s;
+}
+
+}  // namespace sa::ppo

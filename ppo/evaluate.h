@@ -1,0 +1,29 @@
+// Deterministic evaluation of a controller on held-out episodes, in parallel over envs.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "envs/controller.h"
+#include "envs/env.h"
+
+namespace sa::ppo {
+
+/// Runs `episodes` episodes; episode j starts from envs::EpisodeSeed(seed, 0, j) (the seeds one
+/// env of a VecEnv seeded `seed` would draw), so results do not depend on envs.size() (one env
+/// per thread) or scheduling. Returns the metrics in episode order.
+std::vector<envs::EpisodeMetrics> RunEpisodes(std::vector<std::unique_ptr<envs::Env>>& envs,
+                                              const envs::Controller& controller, uint64_t seed,
+                                              int episodes);
+
+/// Means over episodes (NaN-valued metrics are averaged over the episodes that have them).
+struct EvalSummary {
+  int episodes = 0;
+  double mean_reward = 0, mean_ep_length = 0, success_rate = 0;
+  double mean_abs_force_n = 0, peak_force_n = 0, final_dir_error_deg = 0, force_rmse_n = 0;
+  double detach_rate = 0, overforce_rate = 0;
+};
+EvalSummary Summarize(const std::vector<envs::EpisodeMetrics>& m);
+
+}  // namespace sa::ppo

@@ -1,0 +1,106 @@
+// The PPO learner: the clipped surrogate loss and its hand-written gradient over a minibatch,
+// batched with Eigen GEMMs, sharded over a FIXED number of shards whose gradients are summed in
+// shard order, so the result is bit-identical whatever the thread count. Adam and global
+// gradient-norm clipping as torch.optim.Adam and torch.nn.utils.clip_grad_norm_.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "ppo/model.h"
+
+namespace sa::ppo {
+
+struct LossConfig {
+  double clip_range = 0.2;
+  double ent_coef = 0.0;
+  double vf_coef = 0.5;
+  bool normalize_advantage = true;  // per minibatch, (A - mean) / (std + 1e-8), unbiased std
+};
+
+/// A rollout buffer seen by the learner. Column-major: sample j's observation is
+/// obs[j*obs_dim ...], its action actions[j*act_dim ...].
+struct RolloutView {
+  int n = 0;
+  const double* obs = nullptr;        // normalised observations
+  const double* actions = nullptr;    // unclipped Gaussian samples
+  const double* log_probs = nullptr;  // log-prob of the action at collection time
+  const double* advantages = nullptr;
+  const double* returns = nullptr;
+};
+
+/// Means over the minibatch (as SB3 logs them).
+struct LossStats {
+  double loss = 0;
+  double pg_loss = 0;
+  double value_loss = 0;
+  double entropy = 0;  // mean entropy (the entropy loss is -entropy)
+  double approx_kl = 0;
+  double clip_fraction = 0;
+};
+
+/// The loss for one sample's ratio (exposed for tests): -min(A r, A clip(r, 1-c, 1+c)), and its
+/// derivative with respect to log r (torch's subgradient: full gradient at the boundary).
+double ClippedSurrogate(double advantage, double ratio, double clip, double* dloss_dlogratio);
+
+class Learner {
+ public:
+  /// `max_batch`: largest minibatch; `shards`: fixed number of gradient shards (>= 1);
+  /// `threads`: OpenMP threads over shards. Allocates all workspaces here.
+  Learner(const ParamLayout& layout, int max_batch, int shards, int threads);
+  ~Learner();  // out of line: the workspaces are freed by the code that allocated them
+  Learner(const Learner&) = delete;
+  Learner& operator=(const Learner&) = delete;
+
+  /// Loss over the samples `idx[0..n)` of `data` and its gradient (size layout.size) into `grad`.
+  /// No heap allocation.
+  LossStats LossAndGradient(const double* params, const RolloutView& data, const int* idx, int n,
+                            const LossConfig& cfg, double* grad);
+
+  /// Values of the critic for `n` normalised observations (column-major), batched.
+  void Values(const double* params, const double* obs, int n, double* values);
+
+  const ParamLayout& layout() const { return layout_; }
+  int shards() const { return static_cast<int>(ws_.size()); }
+
+ private:
+  struct Shard {
+    Eigen::MatrixXd x, a;                       // obs_dim x m, act_dim x m
+    std::vector<Eigen::MatrixXd> ha, hc;        // per layer outputs (actor, critic)
+    Eigen::MatrixXd d0, d1;                     // backward deltas (max_width x m)
+    Eigen::VectorXd logp_old, adv, ret;         // m
+    Eigen::VectorXd grad;                       // layout.size
+    double pg_sum = 0, v_sum = 0, kl_sum = 0, clip_count = 0;
+  };
+  void RunShard(Shard& s, const double* params, const RolloutView& data, const int* idx, int m,
+                double inv_batch, double adv_mean, double adv_inv_std, const LossConfig& cfg);
+  double Backward(const std::vector<ParamLayout::Layer>& layers,
+                  const std::vector<Eigen::MatrixXd>& h, Shard& s, int m, const double* params,
+                  double* grad);
+
+  ParamLayout layout_;
+  int max_batch_;
+  int threads_;
+  std::vector<Shard> ws_;
+};
+
+/// Scales `grad` so that its L2 norm is at most `max_norm` (coefficient max/(norm + 1e-6), as
+/// clip_grad_norm_). Returns the norm before clipping.
+double ClipGradNorm(double* grad, int n, double max_norm);
+
+/// torch.optim.Adam (no weight decay, no amsgrad).
+struct Adam {
+  double beta1 = 0.9, beta2 = 0.999, eps = 1e-5;
+  Eigen::VectorXd m, v;
+  int64_t t = 0;
+  void Init(int n) {
+    m = Eigen::VectorXd::Zero(n);
+    v = Eigen::VectorXd::Zero(n);
+    t = 0;
+  }
+  void Step(double lr, const double* grad, double* params);
+};
+
+}  // namespace sa::ppo

@@ -1,0 +1,253 @@
+#include "ppo/run.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "ppo/evaluate.h"
+
+namespace sa::ppo {
+
+namespace fs = std::filesystem;
+
+namespace {
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+const char* kColumns[] = {
+    "time/total_timesteps", "time/iterations",       "time/fps",
+    "time/time_elapsed",    "rollout/ep_rew_mean",   "rollout/ep_len_mean",
+    "rollout/success_rate", "train/approx_kl",       "train/clip_fraction",
+    "train/clip_range",     "train/entropy_loss",    "train/explained_variance",
+    "train/learning_rate",  "train/loss",            "train/n_updates",
+    "train/policy_gradient_loss", "train/std",       "train/value_loss",
+    "eval/mean_reward",     "eval/mean_ep_length",   "eval/success_rate"};
+
+std::string Num(double v) {
+  if (!std::isfinite(v)) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+// Keeps the header and the rows up to `steps` (rows a killed run wrote after its last checkpoint
+// are dropped, so a resumed run's progress.csv matches an unbroken run's).
+void TrimProgress(const std::string& path, int64_t steps) {
+  std::ifstream in(path);
+  if (!in) return;
+  std::string line, out;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) {
+      out += line + "\n";
+      header = false;
+      continue;
+    }
+    if (line.empty()) continue;
+    const int64_t s = std::atoll(line.substr(0, line.find(',')).c_str());
+    if (s <= steps) out += line + "\n";
+  }
+  WriteFileAtomic(path, out);
+}
+
+Json EvalJson(const EvalSummary& s) {
+  Json j = Json::MakeObject();
+  j["episodes"] = s.episodes;
+  j["mean_reward"] = s.mean_reward;
+  j["mean_ep_length"] = s.mean_ep_length;
+  j["success_rate"] = s.success_rate;
+  j["mean_abs_force_n"] = s.mean_abs_force_n;
+  j["peak_force_n"] = s.peak_force_n;
+  j["final_dir_error_deg"] = s.final_dir_error_deg;
+  j["force_rmse_n"] = s.force_rmse_n;
+  j["detach_rate"] = s.detach_rate;
+  j["overforce_rate"] = s.overforce_rate;
+  return j;
+}
+}  // namespace
+
+RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOptions& opt) {
+  const fs::path dir(opt.out_dir);
+  const fs::path ck_dir = dir / "checkpoints";
+  const std::string last_path = (ck_dir / "last.ckpt").string();
+  const std::string best_path = (ck_dir / "best.ckpt").string();
+  const std::string csv_path = (dir / "progress.csv").string();
+  const std::string train_yaml = cfg.ToYaml();
+
+  Trainer trainer(cfg, make_envs, opt.threads);
+  trainer.set_metadata(train_yaml, opt.env_config_yaml, opt.version);
+  double best_eval = -std::numeric_limits<double>::infinity();
+  int64_t next_eval = cfg.eval_every_steps > 0 ? cfg.eval_every_steps : -1;
+  double wall_before = 0, rollout_s = 0, learn_s = 0;
+  int64_t sample_epochs = 0;
+
+  if (opt.resume) {
+    if (!fs::exists(last_path))
+      throw InputError(last_path + ": no checkpoint to resume from");
+    CheckpointData d = CheckpointData::Read(last_path);
+    // The config must be the checkpoint's, except the step budget.
+    TrainConfig saved_budget = cfg;
+    auto strip = [](const std::string& y) {
+      std::istringstream in(y);
+      std::string line, out;
+      while (std::getline(in, line))
+        if (line.rfind("total_steps:", 0) != 0) out += line + "\n";
+      return out;
+    };
+    if (strip(d.String("meta/train_config")) != strip(train_yaml))
+      throw InputError(last_path + ": the config differs from the checkpoint's (only "
+                       "--total-steps may change on --resume); see " +
+                       (dir / "config.yaml").string());
+    trainer.Restore(d);
+    best_eval = d.GetF64("run/best_eval");
+    next_eval = static_cast<int64_t>(d.GetF64("run/next_eval"));
+    wall_before = d.GetF64("run/wall_s");
+    rollout_s = d.GetF64("run/rollout_s");
+    learn_s = d.GetF64("run/learn_s");
+    sample_epochs = static_cast<int64_t>(d.GetU64("run/sample_epochs"));
+    TrimProgress(csv_path, trainer.steps());
+  } else {
+    if (fs::exists(last_path))
+      throw InputError(opt.out_dir + ": the run folder already has a checkpoint; use --resume "
+                       "or another --out");
+    fs::create_directories(ck_dir);
+    trainer.Start();
+    std::string header;
+    for (const char* c : kColumns) header += std::string(header.empty() ? "" : ",") + c;
+    WriteFileAtomic(csv_path, header + "\n");
+  }
+  WriteFileAtomic((dir / "config.yaml").string(), train_yaml);
+  WriteFileAtomic((dir / "env_config.yaml").string(), opt.env_config_yaml);
+  {
+    Json r = Json::MakeObject();
+    r["seed"] = cfg.seed;
+    r["version"] = opt.version;
+    r["threads"] = opt.threads;
+    r["config"] = cfg.file;
+    r["env_config"] = cfg.env;
+    WriteFileAtomic((dir / "run.json").string(), r.Dump() + "\n");
+  }
+
+  const double t_start = Now();
+  auto save = [&](const std::string& path, const std::string& kind) {
+    CheckpointData d = trainer.Save(kind);
+    d.PutF64("run/best_eval", best_eval);
+    d.PutF64("run/next_eval", static_cast<double>(next_eval));
+    d.PutF64("run/wall_s", wall_before + (Now() - t_start));
+    d.PutF64("run/rollout_s", rollout_s);
+    d.PutF64("run/learn_s", learn_s);
+    d.PutU64("run/sample_epochs", static_cast<uint64_t>(sample_epochs));
+    d.Write(path);
+  };
+  EvalSummary last_eval;
+  bool have_eval = false;
+  auto evaluate = [&]() {
+    last_eval = Summarize(trainer.Evaluate(cfg.eval_episodes, cfg.eval_seed));
+    have_eval = true;
+    if (last_eval.mean_reward > best_eval) {
+      best_eval = last_eval.mean_reward;
+      save(best_path, "best");
+    }
+  };
+
+  RunResult result;
+  double recent_t = Now();
+  int64_t recent_steps = trainer.steps();
+  double rate = 0;
+  int since_ckpt = 0;
+  try {
+    while (trainer.steps() < cfg.total_steps) {
+      IterationStats st = trainer.Iterate();
+      rollout_s += st.rollout_s;
+      learn_s += st.learn_s;
+      sample_epochs += st.sample_epochs;
+      bool evaluated = false;
+      if (next_eval > 0 && st.steps >= next_eval) {
+        while (next_eval <= st.steps) next_eval += cfg.eval_every_steps;
+        evaluate();
+        evaluated = true;
+      }
+      const double now = Now();
+      const double elapsed = wall_before + (now - t_start);
+      if (now - recent_t > 0) {
+        const double r = (st.steps - recent_steps) / (now - recent_t);
+        rate = rate == 0 ? r : 0.7 * rate + 0.3 * r;
+      }
+      recent_t = now;
+      recent_steps = st.steps;
+      {
+        std::ostringstream row;
+        const double v[] = {double(st.steps), double(st.iterations), rate, elapsed,
+                            st.ep_rew_mean, st.ep_len_mean, st.success_rate, st.approx_kl,
+                            st.clip_fraction, st.clip_range, st.entropy_loss,
+                            st.explained_variance, st.learning_rate, st.loss, double(st.n_updates),
+                            st.pg_loss, st.std, st.value_loss};
+        for (size_t i = 0; i < std::size(v); ++i) row << (i ? "," : "") << Num(v[i]);
+        if (evaluated)
+          row << "," << Num(last_eval.mean_reward) << "," << Num(last_eval.mean_ep_length) << ","
+              << Num(last_eval.success_rate);
+        else
+          row << ",,,";
+        std::ofstream(csv_path, std::ios::app) << row.str() << "\n";
+      }
+      if (opt.progress_line) {
+        const double eta = rate > 0 ? (cfg.total_steps - st.steps) / rate : 0;
+        char line[256];
+        std::snprintf(line, sizeof line,
+                      "\r%10lld steps %8.0f steps/s  return %8.3f  success %5.2f  kl %.4f  "
+                      "clip %.3f  ev %5.2f  ETA %5.0fs ",
+                      static_cast<long long>(st.steps), rate, st.ep_rew_mean, st.success_rate,
+                      st.approx_kl, st.clip_fraction, st.explained_variance, eta);
+        std::cerr << line << std::flush;
+      }
+      const bool stop = opt.stop && opt.stop->load();
+      if (evaluated || stop || ++since_ckpt >= cfg.checkpoint_every_iterations) {
+        save(last_path, "last");
+        since_ckpt = 0;
+      }
+      if (stop) {
+        result.interrupted = true;
+        break;
+      }
+    }
+  } catch (const Diverged& e) {
+    if (opt.progress_line) std::cerr << "\n";
+    throw Diverged(std::string("training diverged: ") + e.what() + "; the last good checkpoint " +
+                   (fs::exists(last_path) ? "is " + last_path : std::string("does not exist")) +
+                   " (not overwritten)");
+  }
+  if (opt.progress_line) std::cerr << "\n";
+  if (!result.interrupted) {
+    evaluate();
+    save(last_path, "last");
+  }
+  const double wall = wall_before + (Now() - t_start);
+  Json s = Json::MakeObject();
+  s["total_steps"] = trainer.steps();
+  s["iterations"] = trainer.iterations();
+  s["interrupted"] = result.interrupted;
+  s["seed"] = cfg.seed;
+  s["wall_s"] = wall;
+  s["steps_per_s"] = trainer.steps() / std::max(wall, 1e-9);
+  s["rollout_s"] = rollout_s;
+  s["learn_s"] = learn_s;
+  s["env_steps_per_s"] = trainer.steps() / std::max(rollout_s, 1e-9);
+  s["learner_samples_per_s"] = sample_epochs / std::max(learn_s, 1e-9);
+  s["threads"] = opt.threads;
+  s["best_eval_mean_reward"] = best_eval;
+  s["final_eval"] = have_eval ? EvalJson(last_eval) : Json();
+  s["last_checkpoint"] = last_path;
+  s["best_checkpoint"] = fs::exists(best_path) ? Json(best_path) : Json();
+  WriteFileAtomic((dir / "summary.json").string(), s.Dump() + "\n");
+  result.steps = trainer.steps();
+  result.summary = s;
+  return result;
+}
+
+}  // namespace sa::ppo

@@ -1,0 +1,47 @@
+// A training run in a run folder (runs/X): config and provenance, progress.csv (SB3 column
+// names), a live progress line, periodic held-out evaluation, atomic checkpoints (last and best),
+// stop-and-save on request (Ctrl-C), exact resume, divergence handling, summary.json.
+//
+// Layout of a run folder:
+//   config.yaml            resolved train config (with seed and total_steps)
+//   env_config.yaml        resolved env config
+//   run.json               seed, version, threads
+//   progress.csv           one row per iteration
+//   checkpoints/last.ckpt  the latest state (written every checkpoint.every_iterations, at every
+//                          evaluation, on stop and at the end)
+//   checkpoints/best.ckpt  the state with the best evaluation mean reward so far
+//   summary.json           at the end (or on stop)
+#pragma once
+
+#include <atomic>
+#include <string>
+
+#include "common/json.h"
+#include "ppo/train_config.h"
+#include "ppo/trainer.h"
+
+namespace sa::ppo {
+
+struct RunOptions {
+  std::string out_dir;
+  int threads = 2;
+  bool resume = false;
+  bool progress_line = true;               // live line on stderr
+  const std::atomic<bool>* stop = nullptr;  // checked after every iteration (Ctrl-C)
+  std::string version = "0.1.0";
+  std::string env_config_yaml;             // resolved env config, saved in the run and checkpoints
+};
+
+struct RunResult {
+  bool interrupted = false;
+  int64_t steps = 0;
+  Json summary;
+};
+
+/// Runs (or, with opt.resume, continues from out_dir/checkpoints/last.ckpt) the training. On
+/// resume the config must match the checkpoint's except total_steps. Throws InputError for bad
+/// input (e.g. an existing run without --resume), Diverged (a JobFailed) on NaN/Inf: the last
+/// good checkpoint is kept.
+RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOptions& opt);
+
+}  // namespace sa::ppo

@@ -1,0 +1,62 @@
+// The training configuration (configs/train/*.yaml), read strictly (DESIGN.md habit 3).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sa::ppo {
+
+struct TrainConfig {
+  std::string file;        // the config file read ("" when built in code)
+  std::string env;         // env config path, resolved relative to `file`
+  int n_envs = 8;
+  int64_t total_steps = 1'000'000;
+  uint64_t seed = 1;
+
+  // ppo: (SB3 PPO names and defaults)
+  int n_steps = 2048;      // per env and rollout
+  int batch_size = 64;     // minibatch size
+  int n_epochs = 10;
+  double learning_rate = 3e-4;
+  std::string lr_schedule = "constant";  // or "linear" (to 0 at total_steps)
+  double gamma = 0.99;
+  double gae_lambda = 0.95;
+  double clip_range = 0.2;
+  double ent_coef = 0.0;
+  double vf_coef = 0.5;
+  double max_grad_norm = 0.5;
+  double target_kl = 0.0;  // 0: no KL early stop; else stop the epochs when kl > 1.5 target_kl
+  bool normalize_advantage = true;
+  double adam_eps = 1e-5;
+  int grad_shards = 2;     // fixed gradient shards (results do not depend on the thread count)
+
+  // policy:
+  std::vector<int> hidden = {64, 64};
+  double log_std_init = 0.0;
+
+  // normalize: (SB3 VecNormalize)
+  bool norm_obs = true;
+  bool norm_reward = true;
+  double clip_obs = 10.0;
+  double clip_reward = 10.0;
+  double norm_epsilon = 1e-8;
+
+  // eval: (held-out seeds)
+  int64_t eval_every_steps = 50'000;  // 0: only at the end
+  int eval_episodes = 50;
+  uint64_t eval_seed = 424242;
+
+  // checkpoint:
+  int checkpoint_every_iterations = 10;
+
+  /// The resolved config (every key, defaults filled in) as YAML.
+  std::string ToYaml() const;
+};
+
+/// Reads a train config file strictly (InputError with file:line:col on bad input).
+TrainConfig ReadTrainConfig(const std::string& path);
+/// Parses YAML text (`name` stands for the file in messages; relative env paths resolve from it).
+TrainConfig ParseTrainConfig(const std::string& text, const std::string& name);
+
+}  // namespace sa::ppo

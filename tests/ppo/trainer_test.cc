@@ -1,0 +1,282 @@
+// End-to-end trainer tests on the toy env: learning happens, thread-count bit-identity, resume
+// bit-identity, stop-and-save, kill -9 safety, divergence, corrupt checkpoints.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "common/config.h"
+#include "ppo/checkpoint.h"
+#include "ppo/evaluate.h"
+#include "ppo/policy_controller.h"
+#include "ppo/run.h"
+#include "ppo/trainer.h"
+#include "toy_env.h"
+
+extern char** environ;
+
+namespace sa::ppo {
+namespace {
+
+namespace fs = std::filesystem;
+
+TrainConfig ToyConfig() {
+  TrainConfig c = ParseTrainConfig(
+      "env: toy.yaml\n"
+      "n_envs: 4\n"
+      "total_steps: 40960\n"
+      "seed: 7\n"
+      "ppo: {n_steps: 128, batch_size: 128, n_epochs: 10, learning_rate: 1.0e-3}\n"
+      "eval: {every_steps: 0, episodes: 20}\n"
+      "checkpoint: {every_iterations: 1}\n",
+      "toy.yaml");
+  return c;
+}
+
+EnvFactory Toy(int nan_after = -1) {
+  return [nan_after](int n) { return testing::MakeToyEnvs(n, nan_after); };
+}
+
+std::string TempDir(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / ("sa_ppo_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p.string();
+}
+
+std::string StateBytes(const Trainer& t) {
+  CheckpointData d = t.Save("last");
+  // Everything except the metadata that legitimately differs between runs.
+  CheckpointData s;
+  for (const char* k : {"model/params", "adam/m", "adam/v", "norm/obs_mean", "norm/obs_var",
+                        "norm/ret_var", "norm/ret", "state/obs_raw", "venv/actions"})
+    s.Put(k, d.F64(k));
+  for (const char* k : {"rng/env", "rng/learner", "venv/episode", "state/steps", "adam/t"})
+    s.Put(k, d.U64(k));
+  return s.Serialize();
+}
+
+TEST(Trainer, LearnsTheToyTask) {
+  TrainConfig c = ToyConfig();
+  Trainer t(c, Toy(), 2);
+  t.Start();
+  const EvalSummary before = Summarize(t.Evaluate(50, 99));
+  IterationStats st;
+  while (t.steps() < c.total_steps) st = t.Iterate();
+  const EvalSummary after = Summarize(t.Evaluate(50, 99));
+  std::printf("eval return %.3f -> %.3f, success %.2f -> %.2f, explained variance %.2f\n",
+              before.mean_reward, after.mean_reward, before.success_rate, after.success_rate,
+              st.explained_variance);
+  EXPECT_GT(after.mean_reward, before.mean_reward + 0.4 * std::fabs(before.mean_reward));
+  EXPECT_GT(after.success_rate, before.success_rate + 0.3);
+}
+
+TEST(Trainer, BitIdenticalWithOneOrTwoThreads) {
+  TrainConfig c = ToyConfig();
+  c.grad_shards = 2;
+  Trainer a(c, Toy(), 1), b(c, Toy(), 2);
+  a.Start();
+  b.Start();
+  for (int i = 0; i < 6; ++i) {
+    a.Iterate();
+    b.Iterate();
+  }
+  EXPECT_EQ(StateBytes(a), StateBytes(b));
+}
+
+TEST(Trainer, ResumeIsBitIdentical) {
+  TrainConfig c = ToyConfig();
+  const int64_t n = 5 * 512;  // 5 iterations
+  c.total_steps = 2 * n;
+  Trainer full(c, Toy(), 2);
+  full.Start();
+  while (full.steps() < 2 * n) full.Iterate();
+
+  Trainer first(c, Toy(), 2);
+  first.Start();
+  while (first.steps() < n) first.Iterate();
+  const std::string blob = first.Save("last").Serialize();
+  Trainer second(c, Toy(), 1);  // another thread count, too
+  second.Restore(CheckpointData::Parse(blob, "mem"));
+  while (second.steps() < 2 * n) second.Iterate();
+  EXPECT_EQ(StateBytes(full), StateBytes(second));
+}
+
+TEST(Run, ResumeThroughRunFolderMatchesOneRun) {
+  TrainConfig c = ToyConfig();
+  c.total_steps = 8 * 512;
+  c.eval_every_steps = 2048;
+  RunOptions o;
+  o.progress_line = false;
+  o.out_dir = TempDir("full");
+  RunTraining(c, Toy(), o);
+  // Half, then resume to the full budget.
+  RunOptions h = o;
+  h.out_dir = TempDir("half");
+  TrainConfig half = c;
+  half.total_steps = 4 * 512;
+  RunTraining(half, Toy(), h);
+  h.resume = true;
+  RunResult r = RunTraining(c, Toy(), h);
+  EXPECT_EQ(r.steps, c.total_steps);
+  const auto a = CheckpointData::Read(o.out_dir + "/checkpoints/last.ckpt");
+  const auto b = CheckpointData::Read(h.out_dir + "/checkpoints/last.ckpt");
+  EXPECT_EQ(a.F64("model/params"), b.F64("model/params"));
+  EXPECT_EQ(a.F64("adam/v"), b.F64("adam/v"));
+  EXPECT_TRUE(fs::exists(h.out_dir + "/summary.json"));
+  EXPECT_TRUE(fs::exists(h.out_dir + "/checkpoints/best.ckpt"));
+  // The public loader and the controller.
+  CheckpointPolicy p = LoadCheckpointPolicy(h.out_dir);
+  EXPECT_EQ(p.skill, "TOY");
+  EXPECT_EQ(p.kind, "best");
+  EXPECT_EQ(p.obs_dim, 2);
+  EXPECT_EQ(p.actor.layers.size(), 3u);
+  PolicyController pc(std::make_shared<CheckpointPolicy>(p));
+  double obs[2] = {0.5, 0.0}, act[1];
+  pc.Act(obs, act);
+  EXPECT_LT(act[0], 0.0);  // pushes towards the goal
+  // The config may not change on resume (except total_steps).
+  TrainConfig other = c;
+  other.learning_rate = 1e-4;
+  EXPECT_THROW(RunTraining(other, Toy(), h), InputError);
+  // A fresh run into a used folder is refused.
+  RunOptions fresh = o;
+  EXPECT_THROW(RunTraining(c, Toy(), fresh), InputError);
+}
+
+TEST(Run, StopFlagSavesAndReturns) {
+  TrainConfig c = ToyConfig();
+  std::atomic<bool> stop{true};
+  RunOptions o;
+  o.progress_line = false;
+  o.out_dir = TempDir("stop");
+  o.stop = &stop;
+  RunResult r = RunTraining(c, Toy(), o);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.steps, 512);
+  EXPECT_EQ(CheckpointData::Read(o.out_dir + "/checkpoints/last.ckpt").GetU64("state/steps"), 512u);
+}
+
+TEST(Run, DivergenceFailsAndKeepsTheLastGoodCheckpoint) {
+  TrainConfig c = ToyConfig();
+  RunOptions o;
+  o.progress_line = false;
+  o.out_dir = TempDir("nan");
+  // Each env turns its observation to NaN after 1000 steps (iteration 8 of 512 steps).
+  try {
+    RunTraining(c, Toy(1000), o);
+    FAIL() << "no divergence reported";
+  } catch (const Diverged& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite observation"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("last.ckpt"), std::string::npos) << e.what();
+  }
+  CheckpointData d = CheckpointData::Read(o.out_dir + "/checkpoints/last.ckpt");
+  EXPECT_EQ(d.GetU64("state/steps"), 7u * 512u);
+}
+
+TEST(Checkpoint, CorruptFilesAreRejected) {
+  TrainConfig c = ToyConfig();
+  Trainer t(c, Toy(), 1);
+  t.Start();
+  const std::string good = t.Save("last").Serialize();
+  EXPECT_NO_THROW(CheckpointData::Parse(good, "good"));
+  auto message = [](const std::string& s) {
+    try {
+      CheckpointData::Parse(s, "bad.ckpt");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(good.substr(0, good.size() / 2)).find("truncated"), std::string::npos);
+  EXPECT_NE(message("hello").find("bad magic"), std::string::npos);
+  std::string flipped = good;
+  flipped[good.size() - 5] ^= 0x10;
+  EXPECT_NE(message(flipped).find("checksum"), std::string::npos);
+  std::string future = good;
+  future[8] = 9;
+  EXPECT_NE(message(future).find("newer"), std::string::npos);
+  Rng r(1);
+  for (int i = 0; i < 300; ++i) {  // random truncations and flips never crash
+    std::string s = good;
+    if (i % 2)
+      s.resize(r.Below(s.size()));
+    else
+      s[r.Below(s.size())] ^= static_cast<char>(1 + r.Below(255));
+    EXPECT_FALSE(message(s).empty());
+  }
+}
+
+// The child half of the kill -9 test: trains "forever", checkpointing every iteration.
+TEST(KillChild, TrainUntilKilled) {
+  const char* dir = std::getenv("SA_PPO_KILL_CHILD_DIR");
+  if (!dir) GTEST_SKIP() << "only run as the child of KillNine.ResumeWorksAfterSigkill";
+  TrainConfig c = ToyConfig();
+  c.total_steps = 1'000'000'000;
+  RunOptions o;
+  o.progress_line = false;
+  o.out_dir = dir;
+  o.resume = fs::exists(std::string(dir) + "/checkpoints/last.ckpt");
+  o.threads = 1;
+  RunTraining(c, Toy(), o);
+}
+
+TEST(KillNine, ResumeWorksAfterSigkill) {
+  const std::string dir = TempDir("kill");
+  std::string self = fs::read_symlink("/proc/self/exe").string();
+  const std::string last = dir + "/checkpoints/last.ckpt";
+  uint64_t prev_steps = 0;
+  for (int round = 0; round < 4; ++round) {
+    std::string env_var = "SA_PPO_KILL_CHILD_DIR=" + dir;
+    std::vector<std::string> env_s;
+    for (char** e = environ; *e; ++e) env_s.push_back(*e);
+    env_s.push_back(env_var);
+    std::vector<char*> envp;
+    for (auto& s : env_s) envp.push_back(s.data());
+    envp.push_back(nullptr);
+    std::string filter = "--gtest_filter=KillChild.TrainUntilKilled";
+    char* argv[] = {self.data(), filter.data(), nullptr};
+    pid_t pid;
+    ASSERT_EQ(posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv, envp.data()), 0);
+    // Wait for progress beyond the previous checkpoint, then kill at a pseudo-random moment.
+    auto t0 = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      try {
+        if (fs::exists(last) && CheckpointData::Read(last).GetU64("state/steps") > prev_steps)
+          break;
+      } catch (const InputError&) {
+        ADD_FAILURE() << "a partial checkpoint was visible";
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(3 + 17 * round));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    CheckpointData d = CheckpointData::Read(last);  // never partial or corrupt
+    EXPECT_GT(d.GetU64("state/steps"), prev_steps);
+    prev_steps = d.GetU64("state/steps");
+  }
+  // Resume in-process from what the last kill left and train two more iterations.
+  TrainConfig c = ToyConfig();
+  c.total_steps = static_cast<int64_t>(prev_steps) + 1024;
+  RunOptions o;
+  o.progress_line = false;
+  o.out_dir = dir;
+  o.resume = true;
+  o.threads = 1;
+  EXPECT_EQ(RunTraining(c, Toy(), o).steps, c.total_steps);
+}
+
+}  // namespace
+}  // namespace sa::ppo
