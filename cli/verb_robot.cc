@@ -1,0 +1,170 @@
+// `skillagent robot info|fk|ik`: inspect a robot adapter config, its forward and inverse
+// kinematics. Poses on the command line and in the output are in the robot's base frame
+// (Fetch base_link, Nextage WAIST); quaternions are w,x,y,z.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "cli/verb.h"
+#include "common/config.h"
+#include "common/json.h"
+#include "robots/ik.h"
+#include "robots/report.h"
+#include "robots/robot.h"
+
+namespace {
+
+using sa::Json;
+using sa::robots::IkResult;
+using sa::robots::IkSolver;
+using sa::robots::Pose;
+using sa::robots::Robot;
+
+struct RobotArgs {
+  std::string robot;
+  std::string lock;
+  std::string unlock;
+  std::string json;
+};
+
+void AddRobotOptions(CLI::App* cmd, RobotArgs* a) {
+  cmd->add_option("--robot", a->robot, "Robot config, e.g. configs/robots/fetch.yaml")->required();
+  cmd->add_option("--lock", a->lock, "Comma-separated IK joints to hold at home");
+  cmd->add_option("--unlock", a->unlock, "Comma-separated config joints to add to the IK");
+  cmd->add_option("--json", a->json, "Write results as JSON to FILE ('-' for stdout)");
+}
+
+std::shared_ptr<const Robot> LoadRobot(const RobotArgs& a) {
+  return Robot::Load(a.robot, sa::robots::ParseOverrides(a.lock, a.unlock));
+}
+
+std::string Vec(const Eigen::VectorXd& v) {
+  std::ostringstream ss;
+  ss << std::setprecision(6);
+  for (int i = 0; i < v.size(); ++i) ss << (i ? "," : "") << v[i];
+  return ss.str();
+}
+
+void PrintPose(const char* label, const Pose& p) {
+  std::cout << std::fixed << std::setprecision(5) << label << " pos " << p.pos.x() << ","
+            << p.pos.y() << "," << p.pos.z() << "  quat(w,x,y,z) " << p.quat.w() << ","
+            << p.quat.x() << "," << p.quat.y() << "," << p.quat.z() << "\n"
+            << std::defaultfloat;
+}
+
+void RunInfo(const RobotArgs& a) {
+  auto robot = LoadRobot(a);
+  Json info = sa::robots::RobotInfoJson(*robot);
+  std::cout << robot->name() << ": " << robot->dof() << " IK joints, MJCF " << robot->mjcf_path()
+            << "\n";
+  for (const auto& j : robot->joints())
+    std::cout << "  " << std::left << std::setw(22) << j.name << std::setw(11)
+              << sa::robots::JointKindName(j.kind) << " [" << j.lower << ", " << j.upper
+              << "]  vmax " << j.max_velocity << "  home " << j.home << "\n";
+  for (const auto& j : robot->locked_joints())
+    std::cout << "  (locked) " << j.name << " at " << j.home << "\n";
+  auto d = robot->MakeData();
+  PrintPose("tool at home (base frame):", robot->WorldToBase(robot->ToolPose(robot->home(), d.get())));
+  if (!a.json.empty()) sa::WriteJson(a.json, info);
+}
+
+void RunFk(const RobotArgs& a, const std::string& q_text) {
+  auto robot = LoadRobot(a);
+  Eigen::VectorXd q = robot->home();
+  if (!q_text.empty())
+    q = sa::robots::QFromList(*robot, sa::cli::ParseNumberList(q_text, "--q"), "--q");
+  auto d = robot->MakeData();
+  const Pose tool_world = robot->ToolPose(q, d.get());
+  const Pose tool_base = robot->WorldToBase(tool_world);
+  PrintPose("tool (base frame):", tool_base);
+  Json j = Json::MakeObject();
+  j["robot"] = robot->name();
+  j["q"] = std::vector<double>(q.data(), q.data() + q.size());
+  j["within_limits"] = robot->WithinLimits(q);
+  j["frame"] = robot->base_body_name();
+  j["pos"] = std::vector<double>{tool_base.pos.x(), tool_base.pos.y(), tool_base.pos.z()};
+  j["quat"] = std::vector<double>{tool_base.quat.w(), tool_base.quat.x(), tool_base.quat.y(),
+                                  tool_base.quat.z()};
+  j["tool_world"] = sa::robots::PoseJson(tool_world);
+  if (!a.json.empty()) sa::WriteJson(a.json, j);
+}
+
+struct IkArgs {
+  std::string pos;
+  std::string quat;
+  std::string seed;
+  std::string mode = "global";
+};
+
+void RunIk(const RobotArgs& a, const IkArgs& k) {
+  auto robot = LoadRobot(a);
+  std::vector<double> pos = sa::cli::ParseNumberList(k.pos, "--pos");
+  std::vector<double> quat = sa::cli::ParseNumberList(k.quat, "--quat");
+  if (pos.size() != 3) throw sa::InputError("--pos: expected x,y,z");
+  if (quat.size() != 4) throw sa::InputError("--quat: expected w,x,y,z");
+  Pose target_base;
+  target_base.pos = Eigen::Vector3d(pos[0], pos[1], pos[2]);
+  target_base.quat = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]);
+  if (target_base.quat.norm() < 1e-9) throw sa::InputError("--quat: zero quaternion");
+  target_base.quat.normalize();
+  Eigen::VectorXd seed = robot->home();
+  if (!k.seed.empty())
+    seed = sa::robots::QFromList(*robot, sa::cli::ParseNumberList(k.seed, "--seed-q"), "--seed-q");
+  IkSolver solver(robot);
+  IkResult r;
+  if (k.mode == "track")
+    solver.Track(robot->BaseToWorld(target_base), seed, 0.0, &r);
+  else
+    solver.Solve(robot->BaseToWorld(target_base), seed, &r);
+  std::cout << "status " << sa::robots::IkStatusName(r.status) << "  q " << Vec(r.q)
+            << "\n  pos_err_m " << r.pos_err_m << "  rot_err_rad " << r.rot_err_rad
+            << "  iterations " << r.iterations << "  attempts " << r.attempts << "\n";
+  Json j = Json::MakeObject();
+  j["robot"] = robot->name();
+  j["status"] = sa::robots::IkStatusName(r.status);
+  j["q"] = std::vector<double>(r.q.data(), r.q.data() + r.q.size());
+  j["joints"] = Json::MakeArray();
+  for (const auto& jt : robot->joints()) j["joints"].Push(jt.name);
+  j["pos_err_m"] = r.pos_err_m;
+  j["rot_err_rad"] = r.rot_err_rad;
+  j["iterations"] = r.iterations;
+  j["attempts"] = r.attempts;
+  j["target_base"] = sa::robots::PoseJson(target_base);
+  if (!a.json.empty()) sa::WriteJson(a.json, j);
+  if (r.status != sa::robots::IkStatus::kConverged)
+    throw sa::JobFailed(std::string("IK did not converge: ") + sa::robots::IkStatusName(r.status));
+}
+
+void SetupRobot(CLI::App& app) {
+  auto* robot = app.add_subcommand("robot", "Robot adapters: joints, forward and inverse kinematics");
+  robot->require_subcommand(1);
+
+  auto info_args = std::make_shared<RobotArgs>();
+  auto* info = robot->add_subcommand("info", "Joints, limits and the tool pose at home");
+  AddRobotOptions(info, info_args.get());
+  info->callback([info_args] { RunInfo(*info_args); });
+
+  auto fk_args = std::make_shared<RobotArgs>();
+  auto fk_q = std::make_shared<std::string>();
+  auto* fk = robot->add_subcommand("fk", "Tool site pose (base frame) for joint values");
+  AddRobotOptions(fk, fk_args.get());
+  fk->add_option("--q", *fk_q, "IK joint values q1,q2,... (default: home)");
+  fk->callback([fk_args, fk_q] { RunFk(*fk_args, *fk_q); });
+
+  auto ik_args = std::make_shared<RobotArgs>();
+  auto ik_k = std::make_shared<IkArgs>();
+  auto* ik = robot->add_subcommand("ik", "Joint values for a tool pose (base frame); exit 1 if "
+                                         "the IK does not converge");
+  AddRobotOptions(ik, ik_args.get());
+  ik->add_option("--pos", ik_k->pos, "Target position x,y,z (m)")->required();
+  ik->add_option("--quat", ik_k->quat, "Target orientation w,x,y,z")->required();
+  ik->add_option("--seed-q", ik_k->seed, "Start configuration (default: home)");
+  ik->add_option("--mode", ik_k->mode, "global (restarts) or track (one attempt from the seed)")
+      ->check(CLI::IsMember({"global", "track"}));
+  ik->callback([ik_args, ik_k] { RunIk(*ik_args, *ik_k); });
+}
+
+}  // namespace
+SA_REGISTER_VERB("robot", SetupRobot);

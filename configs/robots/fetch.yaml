@@ -1,0 +1,38 @@
+# Fetch robot adapter: the arm that carries the hand. Facts: shared/robots/fetch_kinematics.yaml
+# (fetch.urdf). Velocity limits are the URDF's. Lock the torso with `locked: true` below or
+# `--lock torso_lift_joint` on the command line (the TRAC-IK reference table is torso fixed).
+name: fetch
+mjcf: ../../models/robots/fetch.xml
+base_body: base_link        # robot base frame (on the floor between the wheels)
+tool_site: tool             # gripper_link origin = grasp centre; z = approach, y = finger axis
+ft_site: wrist_ft           # wrist force/torque sensors "wrist_force" / "wrist_torque"
+keyframe: home              # pose of the joints the IK does not move (head, fingers, wheels)
+
+# Ordered joints the IK may move. home = IK start and null-space posture target: a ready pose
+# with the hand 0.6 m ahead at table height pointing down (the docs' all-zero "home" is a
+# stretched, singular arm, a poor posture target).
+joints:
+  - {name: torso_lift_joint,    max_velocity: 0.1,   home: 0.1,  posture_weight: 0.5}
+  - {name: shoulder_pan_joint,  max_velocity: 1.256, home: 0.0}
+  - {name: shoulder_lift_joint, max_velocity: 1.454, home: -0.6}
+  - {name: upperarm_roll_joint, max_velocity: 1.571, home: 0.0}
+  - {name: elbow_flex_joint,    max_velocity: 1.521, home: 1.6}
+  - {name: forearm_roll_joint,  max_velocity: 1.571, home: 0.0}
+  - {name: wrist_flex_joint,    max_velocity: 2.268, home: 0.6}
+  - {name: wrist_roll_joint,    max_velocity: 2.268, home: 0.0}
+
+ik:
+  max_iterations: 60          # per attempt (global solves)
+  restarts: 60                # random restarts within the limits (global solves)
+  tracking_iterations: 25     # a tracking solve: one attempt from the current q
+  pos_tolerance_m: 1.0e-5
+  rot_tolerance_rad: 1.0e-5
+  rotation_scale_m: 0.2
+  damping: 1.0e-5
+  error_damping: 1.0
+  max_step_rad: 0.4
+  max_step_m: 0.05
+  posture_gain: 0.1
+  posture_min_error_m: 1.0e-4
+  unreachable_pos_m: 0.01
+  unreachable_rot_rad: 0.1

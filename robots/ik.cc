@@ -1,0 +1,262 @@
+#include "robots/ik.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sa::robots {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+// Regularisation of the null-space projector (J J^T + eps I)^-1: small enough that the posture
+// step leaks < 1e-7 of itself into the task for a well-conditioned Jacobian.
+constexpr double kNullSpaceEps = 1e-10;
+// An attempt "stalls" when its cost has not halved within this many iterations.
+constexpr int kStallWindow = 10;
+
+}  // namespace
+
+const char* IkStatusName(IkStatus status) {
+  switch (status) {
+    case IkStatus::kConverged:
+      return "converged";
+    case IkStatus::kMaxIterations:
+      return "max_iterations";
+    case IkStatus::kUnreachable:
+      return "unreachable";
+  }
+  return "?";
+}
+
+IkSolver::IkSolver(std::shared_ptr<const Robot> robot) : IkSolver(robot, robot->ik_options()) {}
+
+IkSolver::IkSolver(std::shared_ptr<const Robot> robot, const IkOptions& options)
+    : robot_(std::move(robot)),
+      m_(robot_->model()),
+      d_(robot_->MakeData()),
+      options_(options),
+      rng_(options.seed),
+      n_(robot_->dof()) {
+  lower_.resize(n_);
+  upper_.resize(n_);
+  step_limit_.resize(n_);
+  q_.resize(n_);
+  dq_.resize(n_);
+  best_q_.resize(n_);
+  posture_w_.resize(n_);
+  jac_.resize(6, n_);
+  for (int i = 0; i < n_; ++i) posture_w_[i] = robot_->joints()[i].posture_weight;
+}
+
+void IkSolver::Evaluate(const Pose& target) {
+  const auto& joints = robot_->joints();
+  for (int i = 0; i < n_; ++i) d_->qpos[joints[i].qpos_adr] = q_[i];
+  mj_kinematics(m_, d_.get());
+  const int s = robot_->tool_site();
+  const Eigen::Map<const Eigen::Vector3d> p(d_->site_xpos + 3 * s);
+  mjtNum quat[4];
+  mju_mat2Quat(quat, d_->site_xmat + 9 * s);
+  const Eigen::Quaterniond r(quat[0], quat[1], quat[2], quat[3]);
+  const double rs = options_.rotation_scale_m;
+  e_.head<3>() = target.pos - p;
+  e_.tail<3>() = RotationError(target.quat, r);
+  pos_err_ = e_.head<3>().norm();
+  rot_err_ = e_.tail<3>().norm();
+  e_.tail<3>() *= rs;
+  // Geometric Jacobian from MuJoCo's joint axes and anchors (world frame).
+  for (int i = 0; i < n_; ++i) {
+    const int j = joints[i].joint_id;
+    const Eigen::Map<const Eigen::Vector3d> axis(d_->xaxis + 3 * j);
+    if (joints[i].kind == JointKind::kPrismatic) {
+      jac_.col(i).head<3>() = axis;
+      jac_.col(i).tail<3>().setZero();
+    } else {
+      const Eigen::Map<const Eigen::Vector3d> anchor(d_->xanchor + 3 * j);
+      jac_.col(i).head<3>() = axis.cross(p - anchor);
+      jac_.col(i).tail<3>() = rs * axis;
+    }
+  }
+}
+
+void IkSolver::Step(double lambda, bool posture) {
+  // Clamping loop: joints whose step would cross a limit are fixed at that limit; the rest of
+  // the step is recomputed from the remaining error with the remaining joints.
+  VecN free = VecN::Ones(n_);
+  VecN fixed_dq = VecN::Zero(n_);
+  Mat6N jf(6, n_);
+  for (int pass = 0; pass <= n_; ++pass) {
+    jf = jac_ * free.asDiagonal();
+    const Eigen::Matrix<double, 6, 6> jjt = jf * jf.transpose();
+    const Vec6 residual = e_ - jac_ * fixed_dq;
+    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> damped(jjt +
+                                                    lambda * Eigen::Matrix<double, 6, 6>::Identity());
+    dq_ = jf.transpose() * damped.solve(residual);
+    if (posture) {
+      // Null-space step toward home: v - J^+ J v (keeps the arm near a natural posture).
+      VecN v = options_.posture_gain *
+               (posture_w_.cwiseProduct(robot_->home() - q_)).cwiseProduct(free);
+      for (int i = 0; i < n_; ++i)
+        if (robot_->joints()[i].kind == JointKind::kContinuous)
+          v[i] = options_.posture_gain * posture_w_[i] * free[i] *
+                 std::remainder(robot_->home()[i] - q_[i], 2 * kPi);
+      Eigen::LDLT<Eigen::Matrix<double, 6, 6>> exact(
+          jjt + kNullSpaceEps * Eigen::Matrix<double, 6, 6>::Identity());
+      dq_ += v - jf.transpose() * exact.solve(jf * v);
+    }
+    dq_ += fixed_dq;
+    bool violated = false;
+    for (int i = 0; i < n_; ++i) {
+      if (free[i] == 0) continue;
+      const double next = q_[i] + dq_[i];
+      if (next > upper_[i] || next < lower_[i]) {
+        fixed_dq[i] = (next > upper_[i] ? upper_[i] : lower_[i]) - q_[i];
+        free[i] = 0;
+        violated = true;
+      }
+    }
+    if (!violated) break;
+    dq_ = fixed_dq.cwiseProduct(VecN::Ones(n_) - free) + dq_.cwiseProduct(free);
+  }
+  // Step limit: scale the whole step (keeps its direction and keeps clamped joints in range).
+  double scale = 1.0;
+  for (int i = 0; i < n_; ++i)
+    if (std::abs(dq_[i]) > step_limit_[i]) scale = std::min(scale, step_limit_[i] / std::abs(dq_[i]));
+  dq_ *= scale;
+}
+
+IkSolver::Attempt IkSolver::Run(const Pose& target, int max_iterations, bool stop_on_stall) {
+  Attempt a;
+  double checkpoint_cost = kInf;
+  for (int it = 0;; ++it) {
+    Evaluate(target);
+    ++iterations_;
+    const double cost = e_.squaredNorm();
+    if (!std::isfinite(cost)) break;
+    const bool converged =
+        pos_err_ < options_.pos_tolerance_m && rot_err_ < options_.rot_tolerance_rad;
+    if (converged || cost < best_cost_) {
+      best_cost_ = converged ? -1.0 : cost;  // a converged iterate beats any other
+      best_q_ = q_;
+      best_pos_err_ = pos_err_;
+      best_rot_err_ = rot_err_;
+    }
+    if (converged) {
+      a.converged = true;
+      break;
+    }
+    if (it >= max_iterations) break;
+    if (it % kStallWindow == 0) {
+      if (stop_on_stall && cost > 0.5 * checkpoint_cost) break;
+      checkpoint_cost = cost;
+    }
+    const double lambda = options_.damping + options_.error_damping * cost;
+    const bool posture =
+        options_.posture_gain > 0 && std::sqrt(cost) > options_.posture_min_error_m;
+    Step(lambda, posture);
+    q_ += dq_;
+    q_ = q_.cwiseMax(lower_).cwiseMin(upper_);
+  }
+  return a;
+}
+
+void IkSolver::RandomQ() {
+  for (int i = 0; i < n_; ++i) {
+    const double lo = std::isfinite(lower_[i]) ? lower_[i] : -kPi;
+    const double hi = std::isfinite(upper_[i]) ? upper_[i] : kPi;
+    q_[i] = std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
+}
+
+bool IkSolver::SetTarget(const Pose& target_world, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                         IkResult* out) {
+  const auto& joints = robot_->joints();
+  for (int i = 0; i < n_; ++i) {
+    lower_[i] = joints[i].lower;
+    upper_[i] = joints[i].upper;
+    step_limit_[i] =
+        joints[i].kind == JointKind::kPrismatic ? options_.max_step_m : options_.max_step_rad;
+    const double s = (seed.size() == n_ && std::isfinite(seed[i])) ? seed[i] : joints[i].home;
+    q_[i] = std::clamp(s, lower_[i], upper_[i]);
+  }
+  best_q_ = q_;
+  best_cost_ = kInf;
+  best_pos_err_ = kInf;
+  best_rot_err_ = kInf;
+  iterations_ = 0;
+  if (out->q.size() != n_) out->q.resize(n_);
+  if (IsFinite(target_world)) return true;
+  out->q = q_;
+  out->status = IkStatus::kUnreachable;
+  out->pos_err_m = kInf;
+  out->rot_err_rad = kInf;
+  out->iterations = 0;
+  out->attempts = 0;
+  return false;
+}
+
+void IkSolver::Finish(int attempts, IkResult* out) {
+  out->q = best_q_;
+  out->pos_err_m = best_pos_err_;
+  out->rot_err_rad = best_rot_err_;
+  out->iterations = iterations_;
+  out->attempts = attempts;
+  if (best_pos_err_ < options_.pos_tolerance_m && best_rot_err_ < options_.rot_tolerance_rad)
+    out->status = IkStatus::kConverged;
+  else if (best_pos_err_ > options_.unreachable_pos_m ||
+           best_rot_err_ > options_.unreachable_rot_rad)
+    out->status = IkStatus::kUnreachable;
+  else
+    out->status = IkStatus::kMaxIterations;
+}
+
+void IkSolver::Solve(const Pose& target_world, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                     IkResult* out) {
+  if (!SetTarget(target_world, seed, out)) return;
+  Pose target{target_world.pos, target_world.quat.normalized()};
+  int attempts = 1;
+  bool converged = Run(target, options_.max_iterations, true).converged;
+  while (!converged && attempts <= options_.restarts) {
+    RandomQ();
+    converged = Run(target, options_.max_iterations, true).converged;
+    ++attempts;
+  }
+  Finish(attempts, out);
+}
+
+IkResult IkSolver::Solve(const Pose& target_world, const Eigen::Ref<const Eigen::VectorXd>& seed) {
+  IkResult out;
+  Solve(target_world, seed, &out);
+  return out;
+}
+
+void IkSolver::Track(const Pose& target_world, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                     double dt_s, IkResult* out) {
+  if (!SetTarget(target_world, seed, out)) return;
+  if (dt_s > 0) {
+    const auto& joints = robot_->joints();
+    for (int i = 0; i < n_; ++i) {
+      const double reach = joints[i].max_velocity * dt_s;
+      lower_[i] = std::max(lower_[i], q_[i] - reach);
+      upper_[i] = std::min(upper_[i], q_[i] + reach);
+    }
+  }
+  Pose target{target_world.pos, target_world.quat.normalized()};
+  Run(target, options_.tracking_iterations, false);
+  Finish(1, out);
+}
+
+Pose IkSolver::ToolPose(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  return robot_->ToolPose(q, d_.get());
+}
+
+Eigen::MatrixXd IkSolver::ToolJacobian(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  q_ = q;
+  Evaluate(Pose{});
+  Eigen::MatrixXd jac = jac_;
+  jac.bottomRows<3>() /= options_.rotation_scale_m;
+  return jac;
+}
+
+}  // namespace sa::robots

@@ -1,0 +1,169 @@
+// A robot: its MuJoCo model and the adapter facts the IK needs (which joints carry the hand, their
+// limits, the tool site, the home posture), loaded from configs/robots/<name>.yaml.
+//
+// Model/Data split (DESIGN.md habit 1): a Robot is immutable after loading and shared by threads
+// through std::shared_ptr<const Robot>; each thread owns its mjData and its IkSolver (robots/ik.h).
+// Nothing above robots/ needs joint names: callers pass hand poses in the world frame and receive
+// joint targets as a vector ordered like joints().
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robots/pose.h"
+
+namespace sa::robots {
+
+/// Kind of an IK joint. Continuous joints (unlimited hinges) have infinite position limits.
+enum class JointKind { kRevolute, kContinuous, kPrismatic };
+
+/// Name of a JointKind: "revolute", "continuous" or "prismatic".
+const char* JointKindName(JointKind kind);
+
+/// One joint the IK may move, in IK order.
+struct IkJoint {
+  std::string name;
+  JointKind kind = JointKind::kRevolute;
+  double lower = 0;         ///< position limit (rad or m); -inf for continuous joints
+  double upper = 0;         ///< position limit (rad or m); +inf for continuous joints
+  double max_velocity = 0;  ///< rad/s or m/s (config; Nextage's real VRML values)
+  double home = 0;          ///< home posture (IK start and null-space posture target)
+  double posture_weight = 1;  ///< weight of this joint in the null-space posture term
+  int joint_id = -1;        ///< MuJoCo joint id
+  int qpos_adr = -1;        ///< index into mjData::qpos
+  int actuator_id = -1;     ///< PD actuator driving this joint, -1 if none
+};
+
+/// Settings of the IK solver (the `ik:` section of a robot config).
+struct IkOptions {
+  int max_iterations = 60;        ///< iterations per attempt of a global solve
+  int restarts = 60;              ///< random restarts after the first attempt (global solves)
+  int tracking_iterations = 25;   ///< iterations of a tracking solve (no restarts)
+  double pos_tolerance_m = 1e-5;  ///< converged when the position error is below this ...
+  double rot_tolerance_rad = 1e-5;  ///< ... and the orientation error below this
+  double rotation_scale_m = 0.2;  ///< metres per radian when weighing orientation against position
+  double damping = 1e-5;          ///< constant damping of the least-squares step (m^2)
+  double error_damping = 1.0;     ///< damping added per unit of squared weighted error
+  double max_step_rad = 0.4;      ///< largest change of a revolute joint per iteration
+  double max_step_m = 0.05;       ///< largest change of a prismatic joint per iteration
+  double posture_gain = 0.1;      ///< fraction of the posture error corrected per iteration
+  double posture_min_error_m = 1e-4;  ///< posture term active while the weighted error is above
+  double unreachable_pos_m = 0.01;    ///< best position error above this: status unreachable
+  double unreachable_rot_rad = 0.1;   ///< best orientation error above this: status unreachable
+  uint64_t seed = 1;              ///< seed of the restart generator of each solver
+};
+
+/// Changes to a config applied at load time (CLI switches such as "lock the torso").
+struct RobotOverrides {
+  std::vector<std::string> lock;    ///< joints to hold at home (removed from the IK)
+  std::vector<std::string> unlock;  ///< joints to add to the IK although the config locks them
+};
+
+/// Deleter so that std::unique_ptr<mjData, MjDataDeleter> frees with mj_deleteData.
+struct MjDataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+
+class Robot {
+ public:
+  /// Loads configs/robots/<name>.yaml (strictly: unknown keys, unknown joints/sites/bodies and bad
+  /// values throw sa::InputError naming file:line:column and the key). The MJCF path in the config
+  /// is relative to the config file.
+  static std::shared_ptr<const Robot> Load(const std::string& config_path,
+                                           const RobotOverrides& overrides = {});
+
+  /// Like Load, from YAML text; `config_name` names it in messages and anchors relative paths.
+  static std::shared_ptr<const Robot> FromYaml(const std::string& yaml,
+                                               const std::string& config_name,
+                                               const RobotOverrides& overrides = {});
+
+  ~Robot();
+  Robot(const Robot&) = delete;
+  Robot& operator=(const Robot&) = delete;
+
+  const std::string& name() const { return name_; }
+  const std::string& config_path() const { return config_path_; }
+  const std::string& mjcf_path() const { return mjcf_path_; }
+  /// The immutable MuJoCo model (shared; never modify it).
+  const mjModel* model() const { return model_; }
+
+  /// Number of IK joints (the length of every q vector of this API).
+  int dof() const { return static_cast<int>(joints_.size()); }
+  /// The IK joints in order (unlocked joints only).
+  const std::vector<IkJoint>& joints() const { return joints_; }
+  /// Joints of the config held at their home value (locked).
+  const std::vector<IkJoint>& locked_joints() const { return locked_; }
+  /// Home posture of the IK joints.
+  const Eigen::VectorXd& home() const { return home_; }
+  /// Full-model qpos used for every joint the IK does not move (keyframe + locked homes).
+  const std::vector<double>& reference_qpos() const { return reference_qpos_; }
+  const IkOptions& ik_options() const { return ik_options_; }
+
+  int tool_site() const { return tool_site_; }
+  int ft_site() const { return ft_site_; }
+  int base_body() const { return base_body_; }
+  /// Names of the sites and bodies above.
+  const std::string& tool_site_name() const { return tool_site_name_; }
+  const std::string& ft_site_name() const { return ft_site_name_; }
+  const std::string& base_body_name() const { return base_body_name_; }
+
+  /// World pose of the robot's base frame (Fetch base_link, Nextage WAIST); fixed.
+  const Pose& base_pose() const { return base_pose_; }
+  Pose WorldToBase(const Pose& p_world) const { return Compose(Inverse(base_pose_), p_world); }
+  Pose BaseToWorld(const Pose& p_base) const { return Compose(base_pose_, p_base); }
+
+  /// A new mjData for this model with qpos = reference_qpos() (+ home) and mj_forward done.
+  MjDataPtr MakeData() const;
+
+  /// Writes reference_qpos() and then q (IK order) into d->qpos. No allocation.
+  void SetQ(const Eigen::Ref<const Eigen::VectorXd>& q, mjData* d) const;
+  /// Writes only q (IK order) into d->qpos, leaving the other joints alone. No allocation.
+  void WriteQ(const Eigen::Ref<const Eigen::VectorXd>& q, mjData* d) const;
+  /// Reads the IK joints from d->qpos.
+  void ReadQ(const mjData* d, Eigen::Ref<Eigen::VectorXd> q) const;
+  /// Writes joint targets q (IK order) into the PD actuators' ctrl. No allocation.
+  void SetTargets(const Eigen::Ref<const Eigen::VectorXd>& q, mjData* d) const;
+
+  /// World pose of the tool site for q: SetQ, mj_kinematics, read the site. No allocation.
+  Pose ToolPose(const Eigen::Ref<const Eigen::VectorXd>& q, mjData* d) const;
+  /// World pose of the tool site from the current kinematics in d (after mj_kinematics).
+  Pose ToolPoseFrom(const mjData* d) const;
+
+  /// Largest number of IK joints a robot may have (fixed-size workspaces; no allocation).
+  static constexpr int kMaxDof = 16;
+
+  /// True if q has dof() finite entries within the joint limits (with a tolerance).
+  bool WithinLimits(const Eigen::Ref<const Eigen::VectorXd>& q, double tol = 1e-12) const;
+  /// Clamps q into the limits in place (non-finite entries become home).
+  void Clamp(Eigen::Ref<Eigen::VectorXd> q) const;
+
+ private:
+  Robot() = default;
+
+  std::string name_;
+  std::string config_path_;
+  std::string mjcf_path_;
+  mjModel* model_ = nullptr;
+  std::vector<IkJoint> joints_;
+  std::vector<IkJoint> locked_;
+  Eigen::VectorXd home_;
+  std::vector<double> reference_qpos_;
+  IkOptions ik_options_;
+  int tool_site_ = -1;
+  int ft_site_ = -1;
+  int base_body_ = -1;
+  std::string tool_site_name_;
+  std::string ft_site_name_;
+  std::string base_body_name_;
+  Pose base_pose_;
+
+  friend class RobotLoader;
+};
+
+}  // namespace sa::robots
