@@ -1,0 +1,1 @@
+sa_test(policies_test mlp_test.cc policy_test.cc alloc_counter.cc LIBS sa_policies)
