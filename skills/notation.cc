@@ -33,9 +33,12 @@ std::string Trim(std::string_view s) {
 
 Axis AxisOf(char c) {
   switch (std::tolower(static_cast<unsigned char>(c))) {
-    case 's': return Axis::kS;
-    case 't': return Axis::kT;
-    default: return Axis::kU;
+    case 's':
+      return Axis::kS;
+    case 't':
+      return Axis::kT;
+    default:
+      return Axis::kU;
   }
 }
 
@@ -120,8 +123,10 @@ void ParseIf(const Statement& st, ParseState& ps) {
   static const std::regex stmt(R"(^if (.*?),?\s+(then\s+)?(penalty|reward)\.?$)");
   std::smatch m;
   if (!std::regex_match(st.text, m, stmt)) {
-    throw InputError("line " + std::to_string(st.line) + ": expected 'if <conditions>, then "
-                     "penalty|reward': '" + st.text + "'");
+    throw InputError("line " + std::to_string(st.line) +
+                     ": expected 'if <conditions>, then "
+                     "penalty|reward': '" +
+                     st.text + "'");
   }
   Phase phase = ps.block_phase;
   std::vector<Atom> atoms;
@@ -167,7 +172,8 @@ std::string FormatSpec(const RewardSpec& spec, std::string_view indent) {
     if (p.phase == Phase::kBeforeTransition) before += PenaltyLine(in2, p.atom);
     if (p.phase == Phase::kAfterTransition) after += PenaltyLine(in2, p.atom);
   }
-  const std::string reward = spec.reward.empty() ? "" : "if " + Join(spec.reward) + ", then reward\n";
+  const std::string reward =
+      spec.reward.empty() ? "" : "if " + Join(spec.reward) + ", then reward\n";
   const bool gated = spec.reward_phase == Phase::kAfterTransition;
   if (!before.empty() || !after.empty() || gated) {
     out += std::string(indent) + "if NOT(AfterTransition):\n" + before;
@@ -189,16 +195,20 @@ std::string AtomText(Atom atom) {
 
 std::string_view PhaseName(Phase phase) {
   switch (phase) {
-    case Phase::kAlways: return "always";
-    case Phase::kBeforeTransition: return "before-transition";
-    case Phase::kAfterTransition: return "after-transition";
+    case Phase::kAlways:
+      return "always";
+    case Phase::kBeforeTransition:
+      return "before-transition";
+    case Phase::kAfterTransition:
+      return "after-transition";
   }
   return "?";
 }
 
 RewardSpec SpecOf(const RewardProgram& program) {
   RewardSpec spec;
-  spec.penalties.assign(program.penalties.begin(), program.penalties.begin() + program.num_penalties);
+  spec.penalties.assign(program.penalties.begin(),
+                        program.penalties.begin() + program.num_penalties);
   spec.reward.assign(program.reward.begin(), program.reward.begin() + program.num_reward);
   spec.reward_phase = program.reward_phase;
   Canonicalize(spec);
@@ -233,7 +243,8 @@ RewardSpec ParseReward(std::string_view text) {
       ps.block_phase = Phase::kBeforeTransition;
     } else if (st.text == "else:") {
       if (ps.block_indent < 0 || ps.block_phase != Phase::kBeforeTransition) {
-        throw InputError("line " + std::to_string(st.line) + ": 'else:' without "
+        throw InputError("line " + std::to_string(st.line) +
+                         ": 'else:' without "
                          "'if NOT(AfterTransition):'");
       }
       ps.block_phase = Phase::kAfterTransition;
@@ -254,7 +265,8 @@ std::vector<std::string> Diff(const RewardSpec& derived, const RewardSpec& print
   };
   auto missing = [&](const auto& from, const auto& in, const std::string& what, auto text) {
     for (const auto& x : from) {
-      bool found = std::any_of(in.begin(), in.end(), [&](const auto& y) { return Key(x) == Key(y); });
+      bool found =
+          std::any_of(in.begin(), in.end(), [&](const auto& y) { return Key(x) == Key(y); });
       if (!found) out.push_back(what + text(x));
     }
   };
@@ -272,7 +284,8 @@ std::vector<std::string> Diff(const RewardSpec& derived, const RewardSpec& print
 std::string FormatProgram(const RewardProgram& program, std::string_view indent) {
   // Keep the program's own order (S, T, U) rather than the canonical sort.
   RewardSpec spec;
-  spec.penalties.assign(program.penalties.begin(), program.penalties.begin() + program.num_penalties);
+  spec.penalties.assign(program.penalties.begin(),
+                        program.penalties.begin() + program.num_penalties);
   spec.reward.assign(program.reward.begin(), program.reward.begin() + program.num_reward);
   spec.reward_phase = program.reward_phase;
   return FormatSpec(spec, indent);

@@ -15,9 +15,12 @@ char Upper(Axis a) { return "STU"[Index(a)]; }
 
 bool PhaseActive(Phase phase, bool after_transition) {
   switch (phase) {
-    case Phase::kAlways: return true;
-    case Phase::kBeforeTransition: return !after_transition;
-    case Phase::kAfterTransition: return after_transition;
+    case Phase::kAlways:
+      return true;
+    case Phase::kBeforeTransition:
+      return !after_transition;
+    case Phase::kAfterTransition:
+      return after_transition;
   }
   return false;
 }
@@ -198,11 +201,16 @@ int FormatAtom(Atom atom, char* buf, size_t size) {
   const char x = AxisLetter(atom.axis);
   const char X = Upper(atom.axis);
   switch (atom.predicate) {
-    case Predicate::kDragAboveCollision: return std::snprintf(buf, size, "F-%c > delta-collision", x);
-    case Predicate::kDragBelowZero: return std::snprintf(buf, size, "F-%c < delta-zero", x);
-    case Predicate::kDragAboveZero: return std::snprintf(buf, size, "F-%c > delta-zero", x);
-    case Predicate::kDragAlongBelowZero: return std::snprintf(buf, size, "F+%c < delta-zero", x);
-    case Predicate::kAtGoal: return std::snprintf(buf, size, "%c = goal-%c", X, x);
+    case Predicate::kDragAboveCollision:
+      return std::snprintf(buf, size, "F-%c > delta-collision", x);
+    case Predicate::kDragBelowZero:
+      return std::snprintf(buf, size, "F-%c < delta-zero", x);
+    case Predicate::kDragAboveZero:
+      return std::snprintf(buf, size, "F-%c > delta-zero", x);
+    case Predicate::kDragAlongBelowZero:
+      return std::snprintf(buf, size, "F+%c < delta-zero", x);
+    case Predicate::kAtGoal:
+      return std::snprintf(buf, size, "%c = goal-%c", X, x);
     case Predicate::kFeatureGap:
       return std::snprintf(buf, size, "|%c - feature-%c| > delta-gap", X, x);
   }

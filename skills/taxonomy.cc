@@ -127,8 +127,8 @@ constexpr SkillRow kSkillRows[] = {
     {"OT-PR", "OT1", "PR", "M>M", "C>C", "D>C", "3.5.4, A.5", "", false},
     {"OP-PR", "OP", "PR", "D>M", "C>C", "C>C", "3.5.5, A.1", "PTG31,Drawer-open,Drawer-opening",
      true},
-    {"PR-OP", "PR", "OP", "M>D", "C>C", "C>C", "3.5.5, A.1",
-     "PTG33,Drawer-close,Drawer-closing", true},
+    {"PR-OP", "PR", "OP", "M>D", "C>C", "C>C", "3.5.5, A.1", "PTG33,Drawer-close,Drawer-closing",
+     true},
     {"OT-NC", "OT1", "NC", "M>M", "D>M", "C>M", "3.5.6, A.6", "", false},
     {"NC-OT", "NC", "OT1", "M>M", "M>D", "M>C", "3.5.6, A.6", "", false},
     {"OT-PC-a", "OT1", "PC1", "M>M", "D>D", "C>M", "3.5.7, A.7", "", false},
@@ -168,9 +168,12 @@ std::string Lower(std::string_view s) {
 
 DState ParseDState(char c) {
   switch (c) {
-    case 'M': return kMaintenance;
-    case 'D': return kDetachment;
-    case 'C': return kConstraint;
+    case 'M':
+      return kMaintenance;
+    case 'D':
+      return kDetachment;
+    case 'C':
+      return kConstraint;
   }
   throw std::logic_error(std::string("bad d-state letter ") + c);
 }
@@ -261,26 +264,35 @@ DofCounts Count(const std::array<Transition, kNumAxes>& ts, bool to) {
   DofCounts n;
   for (const Transition& t : ts) {
     switch (to ? t.to : t.from) {
-      case kMaintenance: ++n.m; break;
-      case kDetachment: ++n.d; break;
-      case kConstraint: ++n.c; break;
+      case kMaintenance:
+        ++n.m;
+        break;
+      case kDetachment:
+        ++n.d;
+        break;
+      case kConstraint:
+        ++n.c;
+        break;
     }
   }
   return n;
 }
 
 std::string CountText(DofCounts n) {
-  return "(M=" + std::to_string(n.m) + ", D=" + std::to_string(n.d) +
-         ", C=" + std::to_string(n.c) + ")";
+  return "(M=" + std::to_string(n.m) + ", D=" + std::to_string(n.d) + ", C=" + std::to_string(n.c) +
+         ")";
 }
 
 }  // namespace
 
 char DStateLetter(DState d) {
   switch (d) {
-    case kMaintenance: return 'M';
-    case kDetachment: return 'D';
-    case kConstraint: return 'C';
+    case kMaintenance:
+      return 'M';
+    case kDetachment:
+      return 'D';
+    case kConstraint:
+      return 'C';
   }
   return '?';
 }
@@ -299,9 +311,7 @@ const ContactState& FindState(std::string_view name) {
                    "SP RT2 OS1 RV RTN OS2 OR FR)");
 }
 
-std::string TransitionText(Transition t) {
-  return {DStateLetter(t.from), '>', DStateLetter(t.to)};
-}
+std::string TransitionText(Transition t) { return {DStateLetter(t.from), '>', DStateLetter(t.to)}; }
 
 std::string_view RuleName(RuleId id) {
   static constexpr std::string_view kNames[] = {"A1", "A2", "A3", "B1", "B2", "B3",
@@ -335,7 +345,8 @@ const Skill& FindSkill(std::string_view name_or_alias) {
   // "PC-NC" names two scenarios (a and b) of section 3.4.1.
   std::string candidates;
   for (const Skill& s : SkillTable()) {
-    if (Lower(s.name).starts_with(key + "-")) candidates += (candidates.empty() ? "" : ", ") + s.name;
+    if (Lower(s.name).starts_with(key + "-"))
+      candidates += (candidates.empty() ? "" : ", ") + s.name;
   }
   if (!candidates.empty()) {
     throw InputError("skill '" + std::string(name_or_alias) + "' is ambiguous: " + candidates);
@@ -348,16 +359,16 @@ const Skill& FindSkill(std::string_view name_or_alias) {
 std::vector<std::string> CheckSkill(const Skill& s) {
   std::vector<std::string> problems;
   if (Count(s.transitions, false) != s.pre->dof) {
-      problems.push_back(s.name + ": pre-state " + std::string(s.pre->name) + " " +
-                         CountText(s.pre->dof) + " but the from d-states count " +
-                         CountText(Count(s.transitions, false)));
-    }
-    if (Count(s.transitions, true) != s.post->dof) {
-      problems.push_back(s.name + ": post-state " + std::string(s.post->name) + " " +
-                         CountText(s.post->dof) + " but the to d-states count " +
-                         CountText(Count(s.transitions, true)));
-    }
-    if (s.pre->motion != s.post->motion) problems.push_back(s.name + ": mixes motions");
+    problems.push_back(s.name + ": pre-state " + std::string(s.pre->name) + " " +
+                       CountText(s.pre->dof) + " but the from d-states count " +
+                       CountText(Count(s.transitions, false)));
+  }
+  if (Count(s.transitions, true) != s.post->dof) {
+    problems.push_back(s.name + ": post-state " + std::string(s.post->name) + " " +
+                       CountText(s.post->dof) + " but the to d-states count " +
+                       CountText(Count(s.transitions, true)));
+  }
+  if (s.pre->motion != s.post->motion) problems.push_back(s.name + ": mixes motions");
   return problems;
 }
 

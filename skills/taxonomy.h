@@ -46,7 +46,7 @@ struct DofCounts {
 
 /// One row of Table "DOF distribution" (section 3.2.2).
 struct ContactState {
-  std::string_view name;         ///< "PC1", "RV", ...
+  std::string_view name;  ///< "PC1", "RV", ...
   Motion motion;
   DofCounts dof;
   std::string_view group;        ///< "PC" for PC1/PC2/PCN, "OT" for OT1/OT2, else the name
@@ -135,14 +135,14 @@ struct Skill {
   const ContactState* pre = nullptr;
   const ContactState* post = nullptr;
   std::array<Transition, kNumAxes> transitions;  ///< S, T, U
-  std::string section;               ///< where the paper derives it, e.g. "3.4.1", "A.1"
-  bool in_current_library = false;   ///< in the list of section 4.1
+  std::string section;              ///< where the paper derives it, e.g. "3.4.1", "A.1"
+  bool in_current_library = false;  ///< in the list of section 4.1
   // Derived from `transitions`:
-  SkillKind kind = SkillKind::kInterstate;  ///< intrastate when pre and post are in one group
+  SkillKind kind = SkillKind::kInterstate;    ///< intrastate when pre and post are in one group
   std::array<const Rule*, kNumAxes> rules{};  ///< S: A rule, T and U: B rules
-  bool needs_force = false;   ///< some condition reads a drag force
-  bool needs_vision = false;  ///< some condition reads a visual feature (B4, B9)
-  bool needs_rl = false;      ///< a force penalty constrains the motion direction (section 4.2)
+  bool needs_force = false;                   ///< some condition reads a drag force
+  bool needs_vision = false;                  ///< some condition reads a visual feature (B4, B9)
+  bool needs_rl = false;  ///< a force penalty constrains the motion direction (section 4.2)
   /// The intrastate skill whose policy this skill reuses with its own termination (section 4.3:
   /// "we train the PR-PR skill agent first, and then add the program to decide the terminal
   /// condition"): same motion, same orthogonal rules when those keep their d-state (B1-B3), A1

@@ -65,9 +65,9 @@ TEST(Notation, FlatAfterTransitionFormAndLabels) {
       "if S = goal-s, then reward\n");
   ASSERT_EQ(spec.penalties.size(), 2u);
   EXPECT_EQ(spec.reward_phase, Phase::kAlways);
-  EXPECT_TRUE(Diff(SpecOf(GetRule(RuleId::kB9), Axis::kT),
-                   RewardSpec{spec.penalties, {}, Phase::kAlways})
-                  .empty());
+  EXPECT_TRUE(
+      Diff(SpecOf(GetRule(RuleId::kB9), Axis::kT), RewardSpec{spec.penalties, {}, Phase::kAlways})
+          .empty());
 }
 
 TEST(Notation, DiffNamesTheDifferences) {

@@ -78,8 +78,9 @@ TEST(Evaluate, CollisionPenaltyWithReason) {
   m.drag_minus_n[2] = 30;
   e = Evaluate(p, Th(), m);
   EXPECT_EQ(e.penalties_fired, 0b11);
-  EXPECT_STREQ(e.Reason(),
-               "penalty: F-t > delta-collision (23.1 N > 20 N); F-u > delta-collision (30 N > 20 N)");
+  EXPECT_STREQ(
+      e.Reason(),
+      "penalty: F-t > delta-collision (23.1 N > 20 N); F-u > delta-collision (30 N > 20 N)");
 }
 
 TEST(Evaluate, DrawerCloseTerminatesOnDragOnset) {
@@ -204,12 +205,18 @@ TEST(Evaluate, ReasonIsOptional) {
 bool Holds(Atom a, const Thresholds& th, const Measurements& m) {
   const int i = static_cast<int>(a.axis);
   switch (a.predicate) {
-    case Predicate::kDragAboveCollision: return m.drag_minus_n[i] > th.delta_collision_n;
-    case Predicate::kDragBelowZero: return m.drag_minus_n[i] < th.delta_zero_n;
-    case Predicate::kDragAboveZero: return m.drag_minus_n[i] > th.delta_zero_n;
-    case Predicate::kDragAlongBelowZero: return m.drag_plus_n[i] < th.delta_zero_n;
-    case Predicate::kAtGoal: return std::fabs(m.position[i] - m.goal[i]) <= th.goal_tolerance[i];
-    case Predicate::kFeatureGap: return std::fabs(m.position[i] - m.feature[i]) > th.delta_gap;
+    case Predicate::kDragAboveCollision:
+      return m.drag_minus_n[i] > th.delta_collision_n;
+    case Predicate::kDragBelowZero:
+      return m.drag_minus_n[i] < th.delta_zero_n;
+    case Predicate::kDragAboveZero:
+      return m.drag_minus_n[i] > th.delta_zero_n;
+    case Predicate::kDragAlongBelowZero:
+      return m.drag_plus_n[i] < th.delta_zero_n;
+    case Predicate::kAtGoal:
+      return std::fabs(m.position[i] - m.goal[i]) <= th.goal_tolerance[i];
+    case Predicate::kFeatureGap:
+      return std::fabs(m.position[i] - m.feature[i]) > th.delta_gap;
   }
   return false;
 }

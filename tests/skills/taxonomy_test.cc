@@ -82,8 +82,8 @@ TEST(Catalog, EverySkillOfTheIssueIsPresent) {
       "NC-OT", "OT-PC-a", "OT-PC-b", "PC-OT-a", "PC-OT-b", "OT-TR-a", "OT-TR-b", "TR-OT-a",
       "TR-OT-b",
       // Intrastate (3.6, appendix B) and PR-PR (4.3.2).
-      "NC-NC", "PC1-PC1", "PC1-PC2", "PC2-PC1", "PC2-PC2", "PC2-PCN", "PCN-PC2", "TR-TR",
-      "OT1-OT1", "OT1-OT2", "OT2-OT1", "PR-PR",
+      "NC-NC", "PC1-PC1", "PC1-PC2", "PC2-PC1", "PC2-PC2", "PC2-PCN", "PCN-PC2", "TR-TR", "OT1-OT1",
+      "OT1-OT2", "OT2-OT1", "PR-PR",
       // Rotational (3.7).
       "OR-RV", "RV-OR", "RV-RV"};
   std::vector<std::string> names;
