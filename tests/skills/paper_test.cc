@@ -51,36 +51,52 @@ const std::vector<PrintedRule> kPrintedRules = {
     // 3.3.2 B9 prints "NOT(AfterTranstion)".
     {RuleId::kA1, R"(if S = goal-s, then reward)", {}},
     {RuleId::kA2, R"(if F-s > delta-zero, then reward)", {}},
-    {RuleId::kA3, R"(if F+s < delta-zero AND S = goal-s,
-  then reward)", {}},
+    {RuleId::kA3,
+     R"(if F+s < delta-zero AND S = goal-s,
+  then reward)",
+     {}},
     {RuleId::kB1, R"(if T = goal-t, then reward)", {}},
-    {RuleId::kB2, R"(if F-t > delta-collision, then penalty
-if F-t < delta-zero, then penalty)", {}},
+    {RuleId::kB2,
+     R"(if F-t > delta-collision, then penalty
+if F-t < delta-zero, then penalty)",
+     {}},
     {RuleId::kB3, R"(if F-t > delta-collision, then penalty)", {}},
-    {RuleId::kB4, R"(if NOT(AfterTransition):
+    {RuleId::kB4,
+     R"(if NOT(AfterTransition):
   if |T - feature-t| > delta-gap,
     then penalty
 else:
   if F-t > delta-collision, then penalty
-  if F-t < delta-zero, then penalty)", {}},
-    {RuleId::kB5, R"(if NOT(AfterTransition):
+  if F-t < delta-zero, then penalty)",
+     {}},
+    {RuleId::kB5,
+     R"(if NOT(AfterTransition):
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
 else:
   if F-t < delta-zero AND T = goal-t,
-    then reward)", {}},
-    {RuleId::kB6, R"(if F-t > delta-collision, then penalty
-if F-t < delta-zero, then penalty)", {}},
-    {RuleId::kB7, R"(if F-t > delta-collision, then penalty
-if F-t < delta-zero, then penalty)", {}},
-    {RuleId::kB8, R"(if F-t > delta-collision, then penalty
+    then reward)",
+     {}},
+    {RuleId::kB6,
+     R"(if F-t > delta-collision, then penalty
+if F-t < delta-zero, then penalty)",
+     {}},
+    {RuleId::kB7,
+     R"(if F-t > delta-collision, then penalty
+if F-t < delta-zero, then penalty)",
+     {}},
+    {RuleId::kB8,
+     R"(if F-t > delta-collision, then penalty
 if F-t < delta-zero AND T = goal-t,
-  then reward)", {}},
-    {RuleId::kB9, R"(if NOT(AfterTranstion):
+  then reward)",
+     {}},
+    {RuleId::kB9,
+     R"(if NOT(AfterTranstion):
   if |T - feature-t| > delta-gap,
     then penalty
 else:
-  if F-t > delta-collision, then penalty)", {{"AfterTranstion", "AfterTransition"}}},
+  if F-t > delta-collision, then penalty)",
+     {{"AfterTranstion", "AfterTransition"}}},
 };
 
 TEST(Paper, RuleDefinitionsMatchSection33) {
@@ -106,86 +122,124 @@ struct PrintedInstance {
 const std::vector<PrintedInstance> kPrintedInstances = {
     // 3.4.2 NC-TR prints "F-U" in its B9; 3.4.3 PC-TR (B6) and 3.6.2 PC2-PCN (B2) print
     // "penaly".
-    {"PC-NC-a", R"(A3: if F+s < delta-zero AND S = goal-s,
-      then reward)", {}},
+    {"PC-NC-a",
+     R"(A3: if F+s < delta-zero AND S = goal-s,
+      then reward)",
+     {}},
     {"PC-NC-a", R"(B1: if T = goal-t, then reward)", {}},
     {"PC-NC-a", R"(B1: if U = goal-u, then reward)", {}},
     {"PC-NC-b", R"(A1: if S = goal-s, then reward)", {}},
     {"PC-NC-b", R"(B1: if T = goal-t, then reward)", {}},
-    {"PC-NC-b", R"(B5: if NOT(AfterTransition):
+    {"PC-NC-b",
+     R"(B5: if NOT(AfterTransition):
       if F-u > delta-collision,
         then penalty
       if F-u < delta-zero, then penalty
     else:
       if F-u < delta-zero AND U = goal-u,
-        then reward)", {}},
+        then reward)",
+     {}},
     {"NC-PC-a", R"(A2: if F-s > delta-zero, then reward)", {}},
     {"NC-PC-a", R"(B1: if T = goal-t, then reward)", {}},
     {"NC-PC-a", R"(B1: if U = goal-u, then reward)", {}},
     {"NC-PC-b", R"(A1: if S = goal-s, then reward)", {}},
     {"NC-PC-b", R"(B1: if T = goal-t, then reward)", {}},
-    {"NC-PC-b", R"(B4: if NOT(AfterTransition):
+    {"NC-PC-b",
+     R"(B4: if NOT(AfterTransition):
       if |U - feature-u| > delta-gap,
         then penalty
     else:
       if F-u > delta-collision,
         then penalty
-      if F-u < delta-zero, then penalty)", {}},
+      if F-u < delta-zero, then penalty)",
+     {}},
     {"TR-NC", R"(A1: if S = goal-s, then reward)", {}},
     {"TR-NC", R"(B1: if T = goal-t, then reward)", {}},
-    {"TR-NC", R"(B8: if F-u > delta-collision, then penalty
+    {"TR-NC",
+     R"(B8: if F-u > delta-collision, then penalty
     if F-u < delta-zero AND U = goal-u,
-      then reward)", {}},
+      then reward)",
+     {}},
     {"NC-TR", R"(A1: if S = goal-s, then reward)", {}},
     {"NC-TR", R"(B1: if T = goal-t, then reward)", {}},
-    {"NC-TR", R"(B9: if NOT(AfterTransition):
+    {"NC-TR",
+     R"(B9: if NOT(AfterTransition):
       if |U - feature-u| > delta-gap,
         then penalty
     else:
       if F-U > delta-collision,
-        then penalty)", {{"F-U", "F-u"}}},
+        then penalty)",
+     {{"F-U", "F-u"}}},
     {"TR-PC", R"(A1: if S = goal-s, then reward)", {}},
     {"TR-PC", R"(B1: if T = goal-t, then reward)", {}},
-    {"TR-PC", R"(B7: if F-u > delta-collision, then penalty
-    if F-u < delta-zero, then penalty)", {}},
+    {"TR-PC",
+     R"(B7: if F-u > delta-collision, then penalty
+    if F-u < delta-zero, then penalty)",
+     {}},
     {"PC-TR", R"(A1: if S = goal-s, then reward)", {}},
     {"PC-TR", R"(B1: if T = goal-t, then reward)", {}},
-    {"PC-TR", R"(B6: if F-u > delta-collision, then penalty
-    if F-u < delta-zero, then penaly)", {{"penaly", "penalty"}}},
+    {"PC-TR",
+     R"(B6: if F-u > delta-collision, then penalty
+    if F-u < delta-zero, then penaly)",
+     {{"penaly", "penalty"}}},
     {"NC-NC", R"(A1: if S = goal-s, then reward)", {}},
     {"NC-NC", R"(B1: if T = goal-t, then reward)", {}},
     {"NC-NC", R"(B1: if U = goal-u, then reward)", {}},
     {"PC1-PC1", R"(A1: if S = goal-s, then reward)", {}},
     {"PC1-PC1", R"(B1: if T = goal-t, then reward)", {}},
-    {"PC1-PC1", R"(B2: if F-u > delta-collision, then penalty
-    if F-u < delta-zero, then penalty)", {}},
+    {"PC1-PC1",
+     R"(B2: if F-u > delta-collision, then penalty
+    if F-u < delta-zero, then penalty)",
+     {}},
     {"PC1-PC2", R"(A2: if F-s > delta-zero, then reward)", {}},
     {"PC1-PC2", R"(B1: if T = goal-t, then reward)", {}},
-    {"PC1-PC2", R"(B2: if F-u > delta-collision, then penalty
-    if F-u < delta-zero, then penalty)", {}},
-    {"PC2-PC1", R"(A3: if F+s < delta-zero and S = goal-s,
-      then reward)", {}},
+    {"PC1-PC2",
+     R"(B2: if F-u > delta-collision, then penalty
+    if F-u < delta-zero, then penalty)",
+     {}},
+    {"PC2-PC1",
+     R"(A3: if F+s < delta-zero and S = goal-s,
+      then reward)",
+     {}},
     {"PC2-PC1", R"(B1: if T = goal-t, then reward)", {}},
-    {"PC2-PC1", R"(B2: if F-u > delta-collision, then penalty
-    if F-u < delta-zero, then penalty)", {}},
+    {"PC2-PC1",
+     R"(B2: if F-u > delta-collision, then penalty
+    if F-u < delta-zero, then penalty)",
+     {}},
     {"PC2-PC2", R"(A1: if S = goal-s, then reward)", {}},
-    {"PC2-PC2", R"(B2: if F-t > delta-collision, then penalty
-    if F-t < delta-zero, then penalty)", {}},
-    {"PC2-PC2", R"(B2: if F-u > delta-collision, then penalty
-    if F-u < delta-zero, then penalty)", {}},
+    {"PC2-PC2",
+     R"(B2: if F-t > delta-collision, then penalty
+    if F-t < delta-zero, then penalty)",
+     {}},
+    {"PC2-PC2",
+     R"(B2: if F-u > delta-collision, then penalty
+    if F-u < delta-zero, then penalty)",
+     {}},
     {"PC2-PCN", R"(A2: if F-s > delta-zero, then reward)", {}},
-    {"PC2-PCN", R"(B2: if F-t > delta-collision, then penalty
-    if F-t < delta-zero, then penalty)", {}},
-    {"PC2-PCN", R"(B2: if F-u > delta-collision, then penaly
-    if F-u < delta-zero, then penalty)", {{"penaly", "penalty"}}},
-    {"PCN-PC2", R"(A3: if F+s < delta-zero AND S = goal-s,
-      then reward)", {}},
-    {"PCN-PC2", R"(B2: if F-t > delta-collision, then penalty
-    if F-t < delta-zero, then penalty)", {}},
-    {"PCN-PC2", R"(B2: if F-u > delta-collision, then penalty
-    if F-u < delta-zero, then penalty)", {}},
-    {"OR-RV", R"(A3: if F+s < delta-zero AND S = goal-s,
-      then reward)", {}},
+    {"PC2-PCN",
+     R"(B2: if F-t > delta-collision, then penalty
+    if F-t < delta-zero, then penalty)",
+     {}},
+    {"PC2-PCN",
+     R"(B2: if F-u > delta-collision, then penaly
+    if F-u < delta-zero, then penalty)",
+     {{"penaly", "penalty"}}},
+    {"PCN-PC2",
+     R"(A3: if F+s < delta-zero AND S = goal-s,
+      then reward)",
+     {}},
+    {"PCN-PC2",
+     R"(B2: if F-t > delta-collision, then penalty
+    if F-t < delta-zero, then penalty)",
+     {}},
+    {"PCN-PC2",
+     R"(B2: if F-u > delta-collision, then penalty
+    if F-u < delta-zero, then penalty)",
+     {}},
+    {"OR-RV",
+     R"(A3: if F+s < delta-zero AND S = goal-s,
+      then reward)",
+     {}},
     {"OR-RV", R"(B3: if F-t > delta-collision, then penalty)", {}},
     {"OR-RV", R"(B3: if F-u > delta-collision, then penalty)", {}},
 };
@@ -224,14 +278,17 @@ struct PrintedSummary {
 };
 
 const std::vector<PrintedSummary> kPrintedSummaries = {
-    {"PC-NC-a", "3.4.1 PC-NC-a",
+    {"PC-NC-a",
+     "3.4.1 PC-NC-a",
      R"(Reward PC-NC-a (PTG11 (Pick) task)
   if F+s < delta-zero AND S = goal-s AND
      T = goal-t AND U = goal-u,
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PC-NC-b", "3.4.1 PC-NC-b",
+    {"PC-NC-b",
+     "3.4.1 PC-NC-b",
      R"(Reward PC-NC-b
   if NOT(AfterTransition):
     if F-u > delta-collision, then penalty
@@ -240,15 +297,19 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
     if S = goal-s AND T = goal-t AND
        F-u < delta-zero AND U = goal-u,
       then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"NC-PC-a", "3.4.1 NC-PC-a",
+    {"NC-PC-a",
+     "3.4.1 NC-PC-a",
      R"(Reward NC-PC-a (PTG13 (Place) task)
   if F-s > delta-zero AND T = goal-t AND
      U = goal-u, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"NC-PC-b", "3.4.1 NC-PC-b",
+    {"NC-PC-b",
+     "3.4.1 NC-PC-b",
      R"(Reward NC-PC-b
   if NOT(AfterTransition):
     if |U - feature-u| > delta-gap,
@@ -258,17 +319,21 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
     if F-u < delta-zero, then penalty
     if S = goal-s AND T = goal-t,
       then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"TR-NC", "3.4.2 TR-NC",
+    {"TR-NC",
+     "3.4.2 TR-NC",
      R"(Reward TR-NC
   if F-u > delta-collisoin, then penalty
   if S = goal-s AND T = goal-t AND
      F-u < delta-zero AND U = goal-u,
     then reward)",
-     {{"delta-collisoin", "delta-collision"}}, {},
+     {{"delta-collisoin", "delta-collision"}},
+     {},
      "Typo 'delta-collisoin' in the printed summary."},
-    {"NC-TR", "3.4.2 NC-TR",
+    {"NC-TR",
+     "3.4.2 NC-TR",
      R"(Reward NC-TR
   if NOT(AfterTransition):
     if |U - feature-u| > delta-gap,
@@ -277,73 +342,91 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
     if F-u > delta-collision, then penalty
     if S = goal-S AND T = goal-t,
       then reward)",
-     {{"goal-S", "goal-s"}}, {},
+     {{"goal-S", "goal-s"}},
+     {},
      "Typo 'goal-S' in the printed summary."},
-    {"TR-PC", "3.4.3 TR-PC",
+    {"TR-PC",
+     "3.4.3 TR-PC",
      R"(Reward TR-PC
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
   if S = goal-s AND T = goal-t,
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PC-TR", "3.4.3 PC-TR",
+    {"PC-TR",
+     "3.4.3 PC-TR",
      R"(Reward PC-TR
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
   if S = goal-s AND T = goal-t,
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"NC-NC", "3.6.1",
+    {"NC-NC",
+     "3.6.1",
      R"(Reward NC-NC (PTG12 (Bring) task)
   if S = goal-s AND T = goal-t AND
      U = goal-u, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PC1-PC1", "3.6.2 PC1-PC1",
+    {"PC1-PC1",
+     "3.6.2 PC1-PC1",
      R"(Reward PC1-PC1 (STG2 (Wipe) task)
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
   if S = goal-s AND T = goal-t,
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PC1-PC2", "3.6.2 PC1-PC2",
+    {"PC1-PC2",
+     "3.6.2 PC1-PC2",
      R"(Reward PC1-PC2
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
   if F-s > delta-zero AND T = goal-t,
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PC2-PC1", "3.6.2 c) PC2-PC1",
+    {"PC2-PC1",
+     "3.6.2 c) PC2-PC1",
      R"(Reward PC2-PC1
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
   if F+s < delta-zero AND S = goal-s AND
      T = goal-t, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PC2-PC2", "3.6.2 PC2-PC2",
+    {"PC2-PC2",
+     "3.6.2 PC2-PC2",
      R"(Reward PC2-PC2
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
   if F-u > delta-collision, then penalty
   if F-u < delta-zeron, then penalty
   if S = goal-s, then reward)",
-     {{"delta-zeron", "delta-zero"}}, {},
+     {{"delta-zeron", "delta-zero"}},
+     {},
      "Typo 'delta-zeron' in the printed summary."},
-    {"PC2-PCN", "3.6.2 PC2-PCN",
+    {"PC2-PCN",
+     "3.6.2 PC2-PCN",
      R"(Reward PC2-PCN
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
   if F-s > delta-zero, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PCN-PC2", "3.6.2 PCN-PC2",
+    {"PCN-PC2",
+     "3.6.2 PCN-PC2",
      R"(Reward PCN-PC2
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
@@ -351,55 +434,69 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
   if F-u < delta-zero, then penalty
   if F+s < delta-zero and S = goal-s,
     then reward)",
-     {}, {},
+     {},
+     {},
      "Printed lower-case 'and' (accepted by the notation)."},
-    {"OR-RV", "3.7",
+    {"OR-RV",
+     "3.7",
      R"(Reward OR-RV (PTG51 (Door-open) task)
   if F-t > delta-collision, then penalty
   if F-u > delta-collision, then penalty
   if F+s < delta-zero AND S = goal-s
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"RV-OR", "3.7",
+    {"RV-OR",
+     "3.7",
      R"(Reward RV-OR (PTG53 (Door-close) task)
   if F-t > delta-collision, then penalty
   if F-u > delta-collision, then penalty
   if F-s > delta-zero, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"RV-RV", "3.7",
+    {"RV-RV",
+     "3.7",
      R"(Reward RV-RV (PTG52 (Door-adjust) task)
   if F-t > delta-collision, then penalty
   if F-u > delta-collision, then penalty
   if S = goal-s, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"OP-PR", "A.1 OP-PR",
+    {"OP-PR",
+     "A.1 OP-PR",
      R"(Reward OP-PR (PTG31 (Drawer-open) task)
   if F-t > delta-collision, penalty
   if F-u > delta-collision, penalty
   if F+s < delta-zero AND S = goal-s,
     then reward)",
-     {}, {},
+     {},
+     {},
      "Printed 'penalty' without 'then' (accepted by the notation)."},
-    {"PR-OP", "A.1 PR-OP",
+    {"PR-OP",
+     "A.1 PR-OP",
      R"(Reward PR-OP (PTG33 (Drawer-close) task)
   if F-t > delta-collision, penalty
   if F-u > delta-collision, penalty
   if F-s > delta-zero, reward)",
-     {}, {},
+     {},
+     {},
      "Printed 'penalty' / 'reward' without 'then' (accepted by the notation)."},
-    {"PR-NC", "A.2 PR-NC",
+    {"PR-NC",
+     "A.2 PR-NC",
      R"(Reward PR-NC
   if F-t > delta-collision, then penalty
   if F-u > delta-collision, then penalty
   if S = goal-s AND F-t < delta-zero AND
      T = goal-t AND F-u < delta-zero AND
      U = goal-u, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"NC-PR", "A.2 NC-PR",
+    {"NC-PR",
+     "A.2 NC-PR",
      R"(Reward NC-PR
   if NOT(AfterTransition):
     if |T - feature-t| > delta-gap,
@@ -410,18 +507,22 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
     if F-t > delta-collision, then penalty
     if F-u > delta-collision, then penalty
     if S = goal-s, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PR-PC", "A.3 PR-PC",
+    {"PR-PC",
+     "A.3 PR-PC",
      R"(Reward PR-PC
  if F-t > delta-collision, then penalty
  if F-u > delta-collision, then penalty
  if F-u < delta-zero, then penalty
  if S = goal-s AND F-t < delta-zero AND
     T = goal-t, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PC-PR", "A.3 PC-PR",
+    {"PC-PR",
+     "A.3 PC-PR",
      R"(Reward PC-PR
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
@@ -431,17 +532,24 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
   if AfterTransition AND
      F-u > delta-collision, then penalty
   if S = goal-s, then reward)",
-     {}, {"reward phase: derived after-transition, printed always"},
-     "Flat notation: the penalties carry NOT(AfterTransition) / AfterTransition but the reward is printed ungated, unlike the other skills with B4/B9 (NC-PC-b, NC-TR, NC-PR, NC-OT, PC-OT-b, TR-OT-b) whose reward sits in the else: branch. The library follows the phase model of section 3.3 (goal after the transition)."},
-    {"PR-TR", "A.4 PR-TR",
+     {},
+     {"reward phase: derived after-transition, printed always"},
+     "Flat notation: the penalties carry NOT(AfterTransition) / AfterTransition but the reward is "
+     "printed ungated, unlike the other skills with B4/B9 (NC-PC-b, NC-TR, NC-PR, NC-OT, PC-OT-b, "
+     "TR-OT-b) whose reward sits in the else: branch. The library follows the phase model of "
+     "section 3.3 (goal after the transition)."},
+    {"PR-TR",
+     "A.4 PR-TR",
      R"(Reward PR-TR
   if F-t > delta-collision, then penalty
   if F-u > delta-collision, then penalty
   if S = goal-s AND F-t < delta-zero AND
      T = goal-t, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"TR-PR", "A.4 TR-PR",
+    {"TR-PR",
+     "A.4 TR-PR",
      R"(Reward TR-PR
   if F-u > delta-collision, then penalty
   if NOT(AfterTransition) AND
@@ -450,25 +558,34 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
   if AfterTransition AND
      F-t > delta-collision, then penalty
   if S = goal-s, then reward)",
-     {}, {"reward phase: derived after-transition, printed always"},
-     "Flat notation: the penalties carry NOT(AfterTransition) / AfterTransition but the reward is printed ungated, unlike the other skills with B4/B9 (NC-PC-b, NC-TR, NC-PR, NC-OT, PC-OT-b, TR-OT-b) whose reward sits in the else: branch. The library follows the phase model of section 3.3 (goal after the transition)."},
-    {"PR-OT", "A.5 PR-OT",
+     {},
+     {"reward phase: derived after-transition, printed always"},
+     "Flat notation: the penalties carry NOT(AfterTransition) / AfterTransition but the reward is "
+     "printed ungated, unlike the other skills with B4/B9 (NC-PC-b, NC-TR, NC-PR, NC-OT, PC-OT-b, "
+     "TR-OT-b) whose reward sits in the else: branch. The library follows the phase model of "
+     "section 3.3 (goal after the transition)."},
+    {"PR-OT",
+     "A.5 PR-OT",
      R"(Reward PR-OT
   if F-t > delta-collision, then penalty
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
   if S = goal-s, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"OT-PR", "A.5 OT-PR",
+    {"OT-PR",
+     "A.5 OT-PR",
      R"(Reward OT-PR
   if F-t > delta-collision, then penalty
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
   if S = goal-s, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"OT-NC", "A.6 OT-NC",
+    {"OT-NC",
+     "A.6 OT-NC",
      R"(Reward OT-NC
   if F-u > delta-collision, then penalty
   if NOT(AfterTransition):
@@ -478,9 +595,11 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
     if S = goal-s AND F-t < delta-zero AND
        T = goal-t AND F-u < delta-zero AND
        U = goal-u, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"NC-OT", "A.6 NC-OT",
+    {"NC-OT",
+     "A.6 NC-OT",
      R"(Reward NC-OT
   if NOT(AfterTransiton):
     if |T - feature-t| > delta-gap,
@@ -492,18 +611,22 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
     if F-t < delta-zero, then penalty
     if F-u > delta-collision, then penalty
     if S = goal-s, then reward)",
-     {{"AfterTransiton", "AfterTransition"}}, {},
+     {{"AfterTransiton", "AfterTransition"}},
+     {},
      "Typo 'AfterTransiton' in the printed summary."},
-    {"OT-PC-a", "A.7 OT-PC-a",
+    {"OT-PC-a",
+     "A.7 OT-PC-a",
      R"(Reward OT-PC-a
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
   if F-u > delta-collision, then penalty
   if S = goal-s AND F-u < delta-zero AND
      U = goal-u, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"OT-PC-b", "A.7 OT-PC-b",
+    {"OT-PC-b",
+     "A.7 OT-PC-b",
      R"(Reward OT-PC-b
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
@@ -514,9 +637,11 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
   else:
     if S = goal-s AND F-t < delta-zero AND
        T = goal-t, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"PC-OT-a", "A.7 PC-OT-a",
+    {"PC-OT-a",
+     "A.7 PC-OT-a",
      R"(Reward PC-OT-a
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
@@ -526,9 +651,14 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
   if AfterTransition AND
      F-u > delta-collision, then penalty
   if S = goal-s, then reward)",
-     {}, {"reward phase: derived after-transition, printed always"},
-     "Flat notation: the penalties carry NOT(AfterTransition) / AfterTransition but the reward is printed ungated, unlike the other skills with B4/B9 (NC-PC-b, NC-TR, NC-PR, NC-OT, PC-OT-b, TR-OT-b) whose reward sits in the else: branch. The library follows the phase model of section 3.3 (goal after the transition)."},
-    {"PC-OT-b", "A.7 PC-OT-b",
+     {},
+     {"reward phase: derived after-transition, printed always"},
+     "Flat notation: the penalties carry NOT(AfterTransition) / AfterTransition but the reward is "
+     "printed ungated, unlike the other skills with B4/B9 (NC-PC-b, NC-TR, NC-PR, NC-OT, PC-OT-b, "
+     "TR-OT-b) whose reward sits in the else: branch. The library follows the phase model of "
+     "section 3.3 (goal after the transition)."},
+    {"PC-OT-b",
+     "A.7 PC-OT-b",
      R"(Reward PC-OT-b
   if F-u > delta-collision, then penalty
   if F-u < delta-zero, then penalty
@@ -539,16 +669,20 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
     if F-t > delta-collision, then penalty
     if F-t < delta-zero, then penalty
     if S = goal-s, then reward)",
-     {{"delt-gap", "delta-gap"}}, {},
+     {{"delt-gap", "delta-gap"}},
+     {},
      "Typo 'delt-gap' in the printed summary."},
-    {"OT-TR-a", "A.8 OT-TR-a",
+    {"OT-TR-a",
+     "A.8 OT-TR-a",
      R"(Reward OT-TR-a
   if F-u > delta-collision, then penalty
   if F+s < delta-zero AND S = goal-s AND
      T = goal-t, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"OT-TR-b", "A.8 OT-TR-b",
+    {"OT-TR-b",
+     "A.8 OT-TR-b",
      R"(Reward OT-TR-b
   if F-t > delta-collision, then penalty
   if NOT(AfterTransition):
@@ -557,16 +691,20 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
   else:
     if S = goal-s AND F-u < delta-zero AND
        U = goal-u, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"TR-OT-a", "A.8 TR-OT-a",
+    {"TR-OT-a",
+     "A.8 TR-OT-a",
      R"(Reward TR-OT-a
   if F-u > delta-collision, then penalty
   if F-s > delta-zero AND T = goal-t,
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"TR-OT-b", "A.8 TR-OT-b",
+    {"TR-OT-b",
+     "A.8 TR-OT-b",
      R"(Reward TR-OT-b
   if F-t > delta-collision, then penalty
   if NOT(AfterTransition):
@@ -576,39 +714,48 @@ const std::vector<PrintedSummary> kPrintedSummaries = {
     if F-u > delta-collision, then penalty
     if F-u < delta-zero, then penalty
     if S = goal-s, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"TR-TR", "App. B.1",
+    {"TR-TR",
+     "App. B.1",
      R"(Reward TR-TR
   if F-u > delta-collision, then penalty
   if S = goal-s AND T = goal-t,
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"OT1-OT1", "App. B.2 OT1-OT1",
+    {"OT1-OT1",
+     "App. B.2 OT1-OT1",
      R"(Reward OT1-OT1
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
   if F-u > delta-collision, then penalty
   if S = goal-s, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"OT1-OT2", "App. B.2 OT1-OT2",
+    {"OT1-OT2",
+     "App. B.2 OT1-OT2",
      R"(Reward OT1-OT2
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
   if F-u > delta-collision, then penalty
   if F-s > delta-zero, then reward)",
-     {}, {},
+     {},
+     {},
      ""},
-    {"OT2-OT1", "App. B.2 OT2-OT1",
+    {"OT2-OT1",
+     "App. B.2 OT2-OT1",
      R"(Reward OT2-OT1
   if F-t > delta-collision, then penalty
   if F-t < delta-zero, then penalty
   if F-u > delta-collision, then penalty
   if F+s < delta-zero AND S = goal-s,
     then reward)",
-     {}, {},
+     {},
+     {},
      ""},
 };
 
@@ -663,28 +810,38 @@ struct PrintedControlRule {
 
 const std::vector<PrintedControlRule> kControlRules = {
     // 4.3.1 prints "goal-S" and "goal-U" in the Pick (PC-NC-a) rule.
-    {{"PC-NC-a"}, "4.3.1",
+    {{"PC-NC-a"},
+     "4.3.1",
      R"(if F+s < delta-zero AND S = goal-S AND
    T = goal-t AND U = goal-U, then reward)",
-     {{"goal-S", "goal-s"}, {"goal-U", "goal-u"}}, false},
+     {{"goal-S", "goal-s"}, {"goal-U", "goal-u"}},
+     false},
     // 4.3.1 prints "goal-U" in the Place (NC-PC-a) rule.
-    {{"NC-PC-a"}, "4.3.1",
+    {{"NC-PC-a"},
+     "4.3.1",
      R"(if F-s > delta-zero AND T = goal-t AND
    U = goal-U, then reward)",
-     {{"goal-U", "goal-u"}}, false},
-    {{"OP-PR", "PR-PR", "PR-OP"}, "4.3.2",
+     {{"goal-U", "goal-u"}},
+     false},
+    {{"OP-PR", "PR-PR", "PR-OP"},
+     "4.3.2",
      R"(if F-t > delta-collision, then penalty
 if F-u > delta-collision, then penalty)",
-     {}, true},
-    {{"OR-RV", "RV-OR", "RV-RV"}, "4.3.3",
+     {},
+     true},
+    {{"OR-RV", "RV-OR", "RV-RV"},
+     "4.3.3",
      R"(if F-t > delta-collision, then penalty
 if F-u > delta-collision, then penalty)",
-     {}, true},
-    {{"PC1-PC1"}, "4.3.4",
+     {},
+     true},
+    {{"PC1-PC1"},
+     "4.3.4",
      R"(if F-u > delta-collision, then penalty
 if F-u < delta-zero, then penalty
 if S = goal-s AND T = goal-t, then reward)",
-     {}, false},
+     {},
+     false},
 };
 
 TEST(Paper, ControlRulesOfSection43MatchDerivedPrograms) {
