@@ -246,6 +246,8 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   s["best_checkpoint"] = fs::exists(best_path) ? Json(best_path) : Json();
   WriteFileAtomic((dir / "summary.json").string(), s.Dump() + "\n");
   result.steps = trainer.steps();
+  result.wall_s = wall;
+  result.steps_per_s = trainer.steps() / std::max(wall, 1e-9);
   result.summary = s;
   return result;
 }

@@ -35,6 +35,7 @@ struct RunOptions {
 struct RunResult {
   bool interrupted = false;
   int64_t steps = 0;
+  double wall_s = 0, steps_per_s = 0;
   Json summary;
 };
 

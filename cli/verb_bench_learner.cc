@@ -1,0 +1,128 @@
+// `skillagent bench learner`: throughput of the PPO update (sample-epochs per second) for a given
+// network on random data: per minibatch the loss and hand-written gradient, gradient clipping and
+// the Adam step, as SB3's PPO.train() does per minibatch. A benchmark, never a test.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+
+#include "cli/verb.h"
+#include "common/config.h"
+#include "common/json.h"
+#include "ppo/learner.h"
+#include "ppo/model.h"
+#include "ppo/rng.h"
+
+namespace {
+
+struct Opts {
+  int obs = 10, act = 3, batch = 256, shards = 1, threads = 1, samples = 8192, epochs = 10;
+  int repeats = 7;
+  std::string hidden = "64,64", json;
+};
+
+void Run(const Opts& o) {
+  using namespace sa::ppo;
+  NetShape s;
+  s.obs_dim = o.obs;
+  s.act_dim = o.act;
+  s.hidden.clear();
+  for (double h : sa::cli::ParseNumberList(o.hidden, "--hidden")) {
+    if (h < 1) throw sa::InputError("--hidden: sizes must be >= 1");
+    s.hidden.push_back(static_cast<int>(h));
+  }
+  if (o.batch < 2 || o.samples < o.batch) throw sa::InputError("need 2 <= --batch <= --samples");
+  ParamLayout L(s);
+  Rng r(1);
+  Eigen::VectorXd p(L.size), g(L.size);
+  InitParams(L, 0.0, r, p.data());
+  const int N = o.samples;
+  std::vector<double> obs(size_t(N) * o.obs), act(size_t(N) * o.act), logp(N), adv(N), ret(N);
+  for (double& x : obs) x = r.Normal();
+  for (double& x : act) x = r.Normal();
+  for (int i = 0; i < N; ++i) {
+    logp[i] = -o.act * 1.42 + 0.1 * r.Normal();
+    adv[i] = r.Normal();
+    ret[i] = r.Normal();
+  }
+  RolloutView view{N, obs.data(), act.data(), logp.data(), adv.data(), ret.data()};
+  Learner learner(L, o.batch, o.shards, o.threads);
+  Adam adam;
+  adam.Init(L.size);
+  LossConfig lc;
+  std::vector<int> perm(N);
+  std::vector<double> rates;
+  auto one_update = [&]() {
+    int64_t n_samples = 0;
+    for (int e = 0; e < o.epochs; ++e) {
+      std::iota(perm.begin(), perm.end(), 0);
+      for (int i = N - 1; i > 0; --i) std::swap(perm[i], perm[r.Below(uint64_t(i) + 1)]);
+      for (int lo = 0; lo + o.batch <= N; lo += o.batch) {
+        learner.LossAndGradient(p.data(), view, perm.data() + lo, o.batch, lc, g.data());
+        ClipGradNorm(g.data(), L.size, 0.5);
+        adam.Step(3e-4, g.data(), p.data());
+        n_samples += o.batch;
+      }
+    }
+    return n_samples;
+  };
+  one_update();  // warm-up
+  for (int k = 0; k < o.repeats; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int64_t n = one_update();
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rates.push_back(n / dt);
+  }
+  std::vector<double> sorted = rates;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  const double flops_per_sample = [&] {
+    double f = 0;  // forward 2 flops/MAC, backward ~2x forward (weights and inputs, minus input layer)
+    for (const auto* layers : {&L.actor, &L.critic})
+      for (size_t i = 0; i < layers->size(); ++i) {
+        const auto& l = (*layers)[i];
+        f += 2.0 * l.in * l.out * (i == 0 ? 2 : 3);
+      }
+    return f;
+  }();
+  std::printf("learner: obs %d act %d hidden %s minibatch %d shards %d threads %d\n", o.obs, o.act,
+              o.hidden.c_str(), o.batch, o.shards, o.threads);
+  std::printf("  sample-epochs/s: median %.0f (min %.0f, max %.0f over %d runs of %d x %d)\n",
+              median, sorted.front(), sorted.back(), o.repeats, o.epochs, N);
+  std::printf("  ~%.1f GFLOP/s in the matrix products (%.0f flop per sample)\n",
+              median * flops_per_sample / 1e9, flops_per_sample);
+  if (!o.json.empty()) {
+    sa::Json j = sa::Json::MakeObject();
+    j["obs_dim"] = o.obs;
+    j["act_dim"] = o.act;
+    j["hidden"] = o.hidden;
+    j["minibatch"] = o.batch;
+    j["shards"] = o.shards;
+    j["threads"] = o.threads;
+    j["sample_epochs_per_s_median"] = median;
+    j["sample_epochs_per_s_runs"] = sa::Json(rates);
+    j["gflops"] = median * flops_per_sample / 1e9;
+    sa::WriteJson(o.json, j);
+  }
+}
+
+void SetupBenchLearner(CLI::App& app) {
+  auto opts = std::make_shared<Opts>();
+  auto* cmd = app.add_subcommand("learner", "PPO learner throughput (sample-epochs/s)");
+  cmd->add_option("--obs", opts->obs, "observation size")->capture_default_str();
+  cmd->add_option("--act", opts->act, "action size")->capture_default_str();
+  cmd->add_option("--hidden", opts->hidden, "hidden sizes, e.g. 64,64")->capture_default_str();
+  cmd->add_option("--batch", opts->batch, "minibatch size")->capture_default_str();
+  cmd->add_option("--shards", opts->shards, "gradient shards")->capture_default_str();
+  cmd->add_option("--threads", opts->threads, "OpenMP threads over shards")->capture_default_str();
+  cmd->add_option("--samples", opts->samples, "rollout size")->capture_default_str();
+  cmd->add_option("--epochs", opts->epochs, "epochs per update")->capture_default_str();
+  cmd->add_option("--repeats", opts->repeats, "timed updates (median reported)")
+      ->capture_default_str();
+  cmd->add_option("--json", opts->json, "write results as JSON to FILE ('-' for stdout)");
+  cmd->callback([opts] { Run(*opts); });
+}
+
+}  // namespace
+SA_REGISTER_VERB("bench learner", SetupBenchLearner);

@@ -1,0 +1,91 @@
+// `skillagent train CONFIG`: trains a skill with the PPO trainer (ppo/run.h) into a run folder.
+// Ctrl-C saves a checkpoint and exits 0; --resume continues bit-exactly; divergence exits 1.
+#include <signal.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/verb.h"
+#include "common/config.h"
+#include "common/json.h"
+#include "envs/factory.h"
+#include "ppo/run.h"
+#include "ppo/train_config.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnInterrupt(int) { g_stop.store(true); }
+
+struct Opts {
+  std::string config, out, json;
+  int64_t seed = -1, total_steps = -1;
+  int threads = 2;
+  bool resume = false, quiet = false;
+};
+
+void Run(const Opts& o) {
+  sa::ppo::TrainConfig cfg = sa::ppo::ReadTrainConfig(o.config);
+  if (o.seed >= 0) cfg.seed = static_cast<uint64_t>(o.seed);
+  if (o.total_steps > 0) cfg.total_steps = o.total_steps;
+  if (o.threads < 1) throw sa::InputError("--threads must be >= 1");
+  sa::ppo::RunOptions ro;
+  ro.out_dir = o.out.empty()
+                   ? "runs/" + std::filesystem::path(o.config).stem().string()
+                   : o.out;
+  ro.threads = o.threads;
+  ro.resume = o.resume;
+  ro.progress_line = !o.quiet;
+  ro.stop = &g_stop;
+  ro.version = "0.1.0";
+  ro.env_config_yaml = sa::envs::ResolvedEnvConfigYaml(cfg.env);
+  const std::string env_path = cfg.env;
+  sa::ppo::EnvFactory factory = [env_path](int n) { return sa::envs::MakeEnvs(env_path, n); };
+
+  // Ctrl-C (and SIGTERM) ask the loop to save and stop after the current iteration; a second
+  // Ctrl-C kills at once (SA_RESETHAND), which is safe too: checkpoints are atomic.
+  struct sigaction sa_new = {};
+  sa_new.sa_handler = OnInterrupt;
+  sa_new.sa_flags = SA_RESETHAND;
+  sigemptyset(&sa_new.sa_mask);
+  sigaction(SIGINT, &sa_new, nullptr);
+  sigaction(SIGTERM, &sa_new, nullptr);
+
+  if (!o.quiet)
+    std::cerr << "training " << o.config << " seed " << cfg.seed << " for " << cfg.total_steps
+              << " steps on " << o.threads << " threads -> " << ro.out_dir
+              << (o.resume ? " (resuming)" : "") << "\n";
+  sa::ppo::RunResult r = sa::ppo::RunTraining(cfg, factory, ro);
+  signal(SIGINT, SIG_DFL);
+  signal(SIGTERM, SIG_DFL);
+  if (r.interrupted)
+    std::cerr << "interrupted at " << r.steps << " steps: saved " << ro.out_dir
+              << "/checkpoints/last.ckpt; continue with --resume\n";
+  sa::Json& s = r.summary;
+  std::printf("run %s: %lld steps in %.1f s (%.0f steps/s)\n", ro.out_dir.c_str(),
+              static_cast<long long>(r.steps), r.wall_s, r.steps_per_s);
+  std::printf("final eval: %s\n", s["final_eval"].Dump(-1).c_str());
+  if (!o.json.empty()) sa::WriteJson(o.json, s);
+}
+
+void SetupTrain(CLI::App& app) {
+  auto o = std::make_shared<Opts>();
+  auto* cmd = app.add_subcommand("train", "Train a skill agent with PPO (configs/train/*.yaml)");
+  cmd->add_option("config", o->config, "train config, e.g. configs/train/pr_pr.yaml")->required();
+  cmd->add_option("--out", o->out, "run folder (default runs/<config name>)");
+  cmd->add_option("--seed", o->seed, "run seed (overrides the config)");
+  cmd->add_option("--threads", o->threads, "threads for envs and the learner")
+      ->capture_default_str();
+  cmd->add_option("--total-steps", o->total_steps, "environment steps (overrides the config)");
+  cmd->add_flag("--resume", o->resume, "continue from the run folder's last checkpoint");
+  cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_option("--json", o->json, "write summary.json's content to FILE ('-' for stdout)");
+  cmd->callback([o] { Run(*o); });
+}
+
+}  // namespace
+SA_REGISTER_VERB("train", SetupTrain);
