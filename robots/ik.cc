@@ -13,8 +13,13 @@ constexpr double kPi = 3.14159265358979323846;
 // Regularisation of the null-space projector (J J^T + eps I)^-1: small enough that the posture
 // step leaks < 1e-7 of itself into the task for a well-conditioned Jacobian.
 constexpr double kNullSpaceEps = 1e-10;
-// An attempt "stalls" when its cost has not halved within this many iterations.
+// Fraction of a joint's range near each limit where the posture term pushes away from it.
+constexpr double kLimitMargin = 0.1;
+// Largest joint change of the posture term per iteration (rad or m).
+constexpr double kMaxPostureStep = 0.05;
+// An attempt "stalls" (and restarts) when its cost has not dropped by 20% within this many iterations.
 constexpr int kStallWindow = 10;
+constexpr double kStallRatio = 0.8;
 
 }  // namespace
 
@@ -80,6 +85,26 @@ void IkSolver::Evaluate(const Pose& target) {
   }
 }
 
+void IkSolver::PostureGradient(VecN* v) const {
+  const auto& joints = robot_->joints();
+  const double k = options_.posture_gain;
+  for (int i = 0; i < n_; ++i) {
+    const double home = robot_->home()[i];
+    if (joints[i].kind == JointKind::kContinuous) {
+      (*v)[i] = k * posture_w_[i] * std::remainder(home - q_[i], 2 * kPi);
+      continue;
+    }
+    (*v)[i] = k * posture_w_[i] * (home - q_[i]);
+    // Joint-limit avoidance: a push away from a limit within the last kLimitMargin of the range,
+    // so redundant arms leave limits through the null space before they block the task.
+    const double margin = kLimitMargin * (joints[i].upper - joints[i].lower);
+    if (q_[i] > joints[i].upper - margin)
+      (*v)[i] -= k * (q_[i] - (joints[i].upper - margin)) / margin;
+    else if (q_[i] < joints[i].lower + margin)
+      (*v)[i] += k * ((joints[i].lower + margin) - q_[i]) / margin;
+  }
+}
+
 void IkSolver::Step(double lambda, bool posture) {
   // Clamping loop: joints whose step would cross a limit are fixed at that limit; the rest of
   // the step is recomputed from the remaining error with the remaining joints.
@@ -95,15 +120,19 @@ void IkSolver::Step(double lambda, bool posture) {
     dq_ = jf.transpose() * damped.solve(residual);
     if (posture) {
       // Null-space step toward home: v - J^+ J v (keeps the arm near a natural posture).
-      VecN v = options_.posture_gain *
-               (posture_w_.cwiseProduct(robot_->home() - q_)).cwiseProduct(free);
-      for (int i = 0; i < n_; ++i)
-        if (robot_->joints()[i].kind == JointKind::kContinuous)
-          v[i] = options_.posture_gain * posture_w_[i] * free[i] *
-                 std::remainder(robot_->home()[i] - q_[i], 2 * kPi);
+      VecN v(n_);
+      PostureGradient(&v);
+      v = v.cwiseProduct(free);
       Eigen::LDLT<Eigen::Matrix<double, 6, 6>> exact(
           jjt + kNullSpaceEps * Eigen::Matrix<double, 6, 6>::Identity());
-      dq_ += v - jf.transpose() * exact.solve(jf * v);
+      v = v - jf.transpose() * exact.solve(jf * v);
+      // Cap the null-space step: a distant home must not dominate a solve, and the task error
+      // the step induces (second order, ~|v|^2) must stay below the current error so that the
+      // posture fades out as the solve converges.
+      const double cap = std::min(kMaxPostureStep, 0.5 * std::sqrt(e_.norm()));
+      const double peak = v.cwiseAbs().maxCoeff();
+      if (peak > cap) v *= cap / peak;
+      dq_ += v;
     }
     dq_ += fixed_dq;
     bool violated = false;
@@ -129,6 +158,7 @@ void IkSolver::Step(double lambda, bool posture) {
 IkSolver::Attempt IkSolver::Run(const Pose& target, int max_iterations, bool stop_on_stall) {
   Attempt a;
   double checkpoint_cost = kInf;
+  bool posture_on = options_.posture_gain > 0;
   for (int it = 0;; ++it) {
     Evaluate(target);
     ++iterations_;
@@ -148,13 +178,15 @@ IkSolver::Attempt IkSolver::Run(const Pose& target, int max_iterations, bool sto
     }
     if (it >= max_iterations) break;
     if (it % kStallWindow == 0) {
-      if (stop_on_stall && cost > 0.5 * checkpoint_cost) break;
+      if (stop_on_stall && cost > kStallRatio * checkpoint_cost) break;
       checkpoint_cost = cost;
     }
     const double lambda = options_.damping + options_.error_damping * cost;
-    const bool posture =
-        options_.posture_gain > 0 && std::sqrt(cost) > options_.posture_min_error_m;
-    Step(lambda, posture);
+    // The posture term shapes the path while the error is large; once the error has dropped
+    // below posture_min_error_m it stays off, so its second-order task error cannot keep the
+    // solve from converging.
+    if (std::sqrt(cost) <= options_.posture_min_error_m) posture_on = false;
+    Step(lambda, posture_on);
     q_ += dq_;
     q_ = q_.cwiseMax(lower_).cwiseMin(upper_);
   }

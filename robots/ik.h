@@ -91,6 +91,8 @@ class IkSolver {
   Attempt Run(const Pose& target, int max_iterations, bool stop_on_stall);
   // Pose error at q_ (orientation rows weighted) and the weighted Jacobian.
   void Evaluate(const Pose& target);
+  // Posture gradient at q_: toward home, and away from joint limits near them.
+  void PostureGradient(VecN* v) const;
   // Limit-aware damped least-squares step (with posture term) into dq_.
   void Step(double lambda, bool posture);
   void RandomQ();

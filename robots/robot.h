@@ -47,7 +47,7 @@ struct IkOptions {
   double pos_tolerance_m = 1e-5;  ///< converged when the position error is below this ...
   double rot_tolerance_rad = 1e-5;  ///< ... and the orientation error below this
   double rotation_scale_m = 0.2;  ///< metres per radian when weighing orientation against position
-  double damping = 1e-5;          ///< constant damping of the least-squares step (m^2)
+  double damping = 1e-7;          ///< constant damping of the least-squares step (m^2)
   double error_damping = 1.0;     ///< damping added per unit of squared weighted error
   double max_step_rad = 0.4;      ///< largest change of a revolute joint per iteration
   double max_step_m = 0.05;       ///< largest change of a prismatic joint per iteration

@@ -23,12 +23,12 @@ joints:
 
 ik:
   max_iterations: 60          # per attempt (global solves)
-  restarts: 60                # random restarts within the limits (global solves)
+  restarts: 150               # random restarts within the limits (global solves)
   tracking_iterations: 25     # a tracking solve: one attempt from the current q
   pos_tolerance_m: 1.0e-5
   rot_tolerance_rad: 1.0e-5
   rotation_scale_m: 0.2
-  damping: 1.0e-5
+  damping: 1.0e-7
   error_damping: 1.0
   max_step_rad: 0.4
   max_step_m: 0.05

@@ -21,12 +21,12 @@ joints:
 
 ik:
   max_iterations: 60
-  restarts: 60
+  restarts: 150
   tracking_iterations: 25
   pos_tolerance_m: 1.0e-5
   rot_tolerance_rad: 1.0e-5
   rotation_scale_m: 0.2
-  damping: 1.0e-5
+  damping: 1.0e-7
   error_damping: 1.0
   max_step_rad: 0.4
   max_step_m: 0.05

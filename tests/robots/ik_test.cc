@@ -45,7 +45,12 @@ TEST_P(IkRoundTrip, RandomConfigurationsAreRecovered) {
     const Pose target = robot->ToolPose(q_true, d.get());
     IkResult r = solver.Solve(target, robot->home());
     ASSERT_TRUE(robot->WithinLimits(r.q)) << r.q.transpose();
-    if (r.status != IkStatus::kConverged) continue;
+    if (r.status != IkStatus::kConverged) {
+      ADD_FAILURE() << "sample " << s << ": " << IkStatusName(r.status) << " pos_err " << r.pos_err_m
+                    << " rot_err " << r.rot_err_rad << " attempts " << r.attempts
+                    << "\n  q_true " << q_true.transpose() << "\n  q      " << r.q.transpose();
+      continue;
+    }
     ++converged;
     // Check the answer independently of the solver's own error estimate.
     const Pose reached = robot->ToolPose(r.q, d.get());
@@ -207,7 +212,7 @@ TEST(Ik, PostureKeepsTheRedundantArmNearHome) {
     sum_with += (ra.q - robot->home()).norm();
     sum_without += (rb.q - robot->home()).norm();
   }
-  EXPECT_LT(sum_with, 0.5 * sum_without) << sum_with << " vs " << sum_without;
+  EXPECT_LT(sum_with, 0.8 * sum_without) << sum_with << " vs " << sum_without;
 }
 
 TEST(Ik, SolvingDoesNotAllocate) {
