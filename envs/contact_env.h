@@ -25,6 +25,8 @@ class ContactEnv : public Env {
   const mjModel* model() const { return model_.get(); }
   mjData* data() const { return data_; }
   const EnvConfig& config() const { return cfg_; }
+  /// Benchmarks: accumulate the time spent inside mj_step into *ns (nullptr: off).
+  void set_physics_timer(int64_t* ns) { hand_.set_physics_timer(ns); }
 
  protected:
   /// Resets physics, metrics and the RNG for an episode drawn from `seed`.

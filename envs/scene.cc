@@ -1,5 +1,6 @@
 #include "envs/scene.h"
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
@@ -109,7 +110,15 @@ void Hand::Drive(const mjModel* m, mjData* d, const Vec3& p0, const Quat& q0, co
       d->mocap_quat[4 * mocap_ + 2] = q.y();
       d->mocap_quat[4 * mocap_ + 3] = q.z();
     }
-    mj_step(m, d);
+    if (physics_ns_) {
+      const auto t0 = std::chrono::steady_clock::now();
+      mj_step(m, d);
+      *physics_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                          std::chrono::steady_clock::now() - t0)
+                          .count();
+    } else {
+      mj_step(m, d);
+    }
     // The sensor reads the tool's interaction with the hand in the site frame; the wrench the
     // environment exerts on the tool is minus that (up to the tool's small inertial force).
     Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> r(d->site_xmat + 9 * ft_site_);
@@ -120,7 +129,7 @@ void Hand::Drive(const mjModel* m, mjData* d, const Vec3& p0, const Quat& q0, co
   if (tau_world) *tau_world = tau_sum / substeps;
 }
 
-Vec3 Hand::ToolPos(const mjData* d) const { return Eigen::Map<const Vec3>(d->site_xpos + 3 * ft_site_); }
+Vec3 Hand::ToolPos(const mjData* d) const { return Eigen::Map<const Vec3>(d->xpos + 3 * tool_body_); }
 
 Quat Hand::HandQuat(const mjData* d) const {
   const mjtNum* q = d->xquat + 4 * hand_body_;

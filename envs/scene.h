@@ -50,9 +50,11 @@ class Hand {
   /// and returns the step means of the wrench the environment exerts on the tool (world frame).
   void Drive(const mjModel* m, mjData* d, const Vec3& p0, const Quat& q0, const Vec3& p1,
              const Quat& q1, int substeps, Vec3* f_world, Vec3* tau_world) const;
-  /// Current tool (F/T site) position in the world frame.
+  /// Current position of the tool body's origin (the grasp centre) in the world frame.
   Vec3 ToolPos(const mjData* d) const;
   Quat HandQuat(const mjData* d) const;
+  /// When set, Drive adds the wall time spent inside mj_step (ns) to *ns (benchmarks).
+  void set_physics_timer(int64_t* ns) { physics_ns_ = ns; }
   int hand_body() const { return hand_body_; }
   int tool_body() const { return tool_body_; }
   int grip_eq() const { return grip_eq_; }
@@ -60,6 +62,7 @@ class Hand {
  private:
   int hand_body_ = -1, tool_body_ = -1, mocap_ = -1, ft_site_ = -1, force_adr_ = -1,
       torque_adr_ = -1, grip_eq_ = -1, qpos_adr_ = -1, qvel_adr_ = -1;
+  int64_t* physics_ns_ = nullptr;
 };
 
 /// Rotates `v` by `angle_rad` about an axis perpendicular to it chosen by `phi` in [0, 2 pi):

@@ -1,0 +1,98 @@
+// Bad env configs are errors naming the file, line and key; the CLI maps them to exit code 2.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "envs/env_config.h"
+#include "envs/factory.h"
+
+namespace sa::envs {
+namespace {
+
+const std::string kBase =
+    "skill: PR-PR\nmodel: ../../models/training/pr_pr.xml\ncontact:\n  stiffness_n_per_m: "
+    "[10000, 30000]\nrandomisation:\n  max_error_deg: 15\n";
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseEnvConfig(yaml, "bad.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(EnvConfig, ShippedConfigsLoad) {
+  for (const char* n : {"pr_pr", "rv_rv", "pc1_pc1"}) {
+    const std::string path = std::string(SA_SOURCE_DIR) + "/configs/envs/" + n + ".yaml";
+    EXPECT_NO_THROW(LoadEnvConfig(path)) << n;
+    // The resolved YAML reads back to the same config.
+    EnvConfig a = LoadEnvConfig(path);
+    EnvConfig b = ParseEnvConfig(EnvConfigToYaml(a), path);
+    EXPECT_EQ(EnvConfigToYaml(a), EnvConfigToYaml(b));
+  }
+}
+
+TEST(EnvConfig, UnknownKey) {
+  std::string e = ErrorOf(kBase + "contact_typo: 3\n");
+  EXPECT_NE(e.find("bad.yaml:7:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'contact_typo'"), std::string::npos) << e;
+  e = ErrorOf(kBase + "hand:\n  weld_stifness: 3\n");
+  EXPECT_NE(e.find("'hand.weld_stifness'"), std::string::npos) << e;
+}
+
+TEST(EnvConfig, NegativeStiffness) {
+  std::string e = ErrorOf(
+      "skill: PR-PR\nmodel: x.xml\ncontact:\n  stiffness_n_per_m: [-5, 100]\n");
+  EXPECT_NE(e.find("bad.yaml:4:22"), std::string::npos) << e;
+  EXPECT_NE(e.find("contact.stiffness_n_per_m"), std::string::npos) << e;
+}
+
+TEST(EnvConfig, MaxErrorAbove90) {
+  std::string e = ErrorOf("skill: PR-PR\nmodel: x.xml\nrandomisation:\n  max_error_deg: 95\n");
+  EXPECT_NE(e.find("bad.yaml:4:18"), std::string::npos) << e;
+  EXPECT_NE(e.find("randomisation.max_error_deg"), std::string::npos) << e;
+}
+
+TEST(EnvConfig, WrongTypeAndUnknownSkill) {
+  std::string e = ErrorOf("skill: PR-PR\nmodel: x.xml\nsim:\n  substeps: ten\n");
+  EXPECT_NE(e.find("sim.substeps"), std::string::npos) << e;
+  e = ErrorOf("skill: XX-YY\nmodel: x.xml\n");
+  EXPECT_NE(e.find("'skill'"), std::string::npos) << e;
+  // A key of another skill is unknown here.
+  e = ErrorOf(kBase + "thresholds:\n  target_force_n: 10\n");
+  EXPECT_NE(e.find("unknown key 'thresholds.target_force_n'"), std::string::npos) << e;
+}
+
+TEST(EnvConfig, MissingModelFile) {
+  EnvConfig c = ParseEnvConfig("skill: PR-PR\nmodel: /nonexistent/scene.xml\n", "bad.yaml");
+  try {
+    MakeEnvs(c, 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.xml"), std::string::npos);
+  }
+}
+
+int RunCli(const std::string& args) {
+  const std::string cmd = std::string(SA_BINARY_DIR) + "/cli/skillagent " + args + " >/dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(Cli, BadInputExitsWithCode2) {
+  const std::string cfg = std::string(SA_SOURCE_DIR) + "/configs/envs/pr_pr.yaml";
+  EXPECT_EQ(RunCli("eval --env " + cfg + " --episodes 0"), 2);
+  EXPECT_EQ(RunCli("eval --env /nonexistent.yaml"), 2);
+  EXPECT_EQ(RunCli("eval --env " + cfg + " --controller telepathy"), 2);
+  EXPECT_EQ(RunCli("eval"), 2);
+  const std::string bad = std::string(SA_BINARY_DIR) + "/bad_env.yaml";
+  std::ofstream(bad) << "skill: PR-PR\nmodel: x.xml\ncontact: [1, 2\n";
+  EXPECT_EQ(RunCli("eval --env " + bad), 2);
+  EXPECT_EQ(RunCli("eval --env " + cfg + " --episodes 3 --controller open-loop"), 0);
+  EXPECT_EQ(RunCli("eval --help"), 0);
+}
+
+}  // namespace
+}  // namespace sa::envs

@@ -1,0 +1,157 @@
+// Environment behaviour: randomisation ranges and statistics, determinism across thread counts,
+// resumable VecEnv state, and the baselines' expected physics on a small episode set.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "envs/baselines.h"
+#include "envs/evaluate.h"
+#include "envs/factory.h"
+#include "envs/scene.h"
+#include "envs/vec_env.h"
+
+namespace sa::envs {
+namespace {
+
+std::string Config(const char* name) { return std::string(SA_SOURCE_DIR) + "/configs/envs/" + name; }
+
+// The observed direction is the true one tilted by the drawn error angle; error angles are
+// uniform in [0, max].
+TEST(Randomisation, ErrorAngleIsUniformUpToMaximum) {
+  for (const char* name : {"pr_pr.yaml", "pc1_pc1.yaml"}) {
+    EnvConfig cfg = LoadEnvConfig(Config(name));
+    auto envs = MakeEnvs(cfg, 1);
+    Env& env = *envs[0];
+    env.set_record_trace(true);
+    std::vector<double> obs(env.spec().obs_dim), act(env.spec().act_dim, 0.0);
+    const int n = 400;
+    double sum = 0, max_seen = 0;
+    for (int k = 0; k < n; ++k) {
+      env.Reset(EpisodeSeed(7, 0, k), obs.data());
+      const Vec3 observed(obs[0], obs[1], obs[2]);
+      env.Step(act.data(), obs.data());  // zero action keeps the estimate unchanged
+      const StepTrace& s = env.trace().back();
+      const Vec3 truth(s.dir_true[0], s.dir_true[1], s.dir_true[2]);
+      const double err = env.Metrics().error_angle_deg;
+      EXPECT_NEAR(AngleDeg(observed, truth), err, 1e-6) << name;
+      sum += err;
+      max_seen = std::max(max_seen, err);
+    }
+    const double max = cfg.common.max_error_deg;
+    EXPECT_LE(max_seen, max);
+    EXPECT_GT(max_seen, 0.95 * max);
+    // Mean of U(0, max) is max/2 with sd max/sqrt(12 n).
+    EXPECT_NEAR(sum / n, max / 2, 4 * max / std::sqrt(12.0 * n)) << name;
+  }
+}
+
+TEST(Randomisation, FixedErrorOverridesTheDraw) {
+  EnvConfig cfg = LoadEnvConfig(Config("rv_rv.yaml"));
+  cfg.common.fixed_error_deg = 7.5;
+  auto envs = MakeEnvs(cfg, 1);
+  std::vector<double> obs(envs[0]->spec().obs_dim);
+  for (int k = 0; k < 5; ++k) {
+    envs[0]->Reset(k, obs.data());
+    EXPECT_DOUBLE_EQ(envs[0]->Metrics().error_angle_deg, 7.5);
+  }
+}
+
+std::vector<double> RunVec(const std::string& cfg, int threads, int steps, VecEnvState* mid = nullptr,
+                           int save_at = -1) {
+  VecEnv vec(MakeEnvs(cfg, 4), threads);
+  const int n = vec.size(), od = vec.spec().obs_dim, ad = vec.spec().act_dim;
+  std::vector<double> obs(n * od), act(n * ad), rew(n), fin(n * od), out;
+  std::vector<uint8_t> term(n), trunc(n);
+  std::mt19937_64 rng(3);
+  vec.Reset(11, obs.data());
+  for (int t = 0; t < steps; ++t) {
+    if (t == save_at && mid) *mid = vec.SaveState();
+    for (auto& a : act) a = std::uniform_real_distribution<double>(-1, 1)(rng);
+    vec.Step(act.data(), obs.data(), rew.data(), term.data(), trunc.data(), fin.data());
+    out.insert(out.end(), obs.begin(), obs.end());
+    out.insert(out.end(), rew.begin(), rew.end());
+  }
+  return out;
+}
+
+TEST(VecEnv, BitIdenticalForOneAndTwoThreads) {
+  for (const char* name : {"pr_pr.yaml", "rv_rv.yaml", "pc1_pc1.yaml"}) {
+    const auto a = RunVec(Config(name), 1, 90);
+    const auto b = RunVec(Config(name), 2, 90);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double))) << name;
+  }
+}
+
+TEST(VecEnv, RestoredStateContinuesExactly) {
+  const std::string cfg = Config("pr_pr.yaml");
+  VecEnvState mid;
+  const auto full = RunVec(cfg, 2, 60, &mid, 50);  // crosses an episode boundary (40 steps)
+  VecEnv vec(MakeEnvs(cfg, 4), 2);
+  const int n = vec.size(), od = vec.spec().obs_dim, ad = vec.spec().act_dim;
+  std::vector<double> obs(n * od), act(n * ad), rew(n), fin(n * od);
+  std::vector<uint8_t> term(n), trunc(n);
+  vec.RestoreState(mid, obs.data());
+  std::mt19937_64 rng(3);
+  for (int t = 0; t < 50 * n * ad; ++t) std::uniform_real_distribution<double>(-1, 1)(rng);
+  const size_t row = n * od + n;
+  for (int t = 50; t < 60; ++t) {
+    for (auto& a : act) a = std::uniform_real_distribution<double>(-1, 1)(rng);
+    vec.Step(act.data(), obs.data(), rew.data(), term.data(), trunc.data(), fin.data());
+    EXPECT_EQ(0, std::memcmp(obs.data(), full.data() + t * row, n * od * sizeof(double))) << t;
+  }
+}
+
+TEST(Evaluate, SameMetricsWhateverTheThreadCount) {
+  EnvConfig cfg = LoadEnvConfig(Config("rv_rv.yaml"));
+  auto ctrl = MakeBaseline("classical", cfg);
+  EvalOptions o;
+  o.episodes = 12;
+  o.threads = 1;
+  EvalResult a = Evaluate(cfg, *ctrl, o);
+  o.threads = 2;
+  EvalResult b = Evaluate(cfg, *ctrl, o);
+  for (int k = 0; k < o.episodes; ++k) {
+    EXPECT_EQ(a.episodes[k].mean_abs_force_n, b.episodes[k].mean_abs_force_n);
+    EXPECT_EQ(a.episodes[k].steps, b.episodes[k].steps);
+  }
+}
+
+// The expected physics (issue 2): classical control succeeds, open loop mostly fails.
+TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
+  for (const char* name : {"pr_pr.yaml", "rv_rv.yaml", "pc1_pc1.yaml"}) {
+    EnvConfig cfg = LoadEnvConfig(Config(name));
+    EvalOptions o;
+    o.episodes = 40;
+    o.threads = 2;
+    o.seed = 99;
+    EvalResult classical = Evaluate(cfg, *MakeBaseline("classical", cfg), o);
+    EvalResult open = Evaluate(cfg, *MakeBaseline("open-loop", cfg), o);
+    EXPECT_GE(classical.summary.success_rate, 0.95) << name;
+    EXPECT_LE(open.summary.success_rate, 0.4) << name;
+    EXPECT_LT(classical.summary.mean_abs_force_n * 2, open.summary.mean_abs_force_n + 1e-9 +
+              (cfg.common.skill == "PC1-PC1" ? 1e9 : 0)) << name;
+    if (cfg.common.skill == "PC1-PC1") {
+      EXPECT_LT(classical.summary.force_rmse_n, 0.5 * open.summary.force_rmse_n);
+    }
+  }
+}
+
+// Penalties come from the episode's forces: the direction-only law on PR-PR overshoots and
+// reports F-t/F-u > delta-collision as its reason.
+TEST(Baselines, DirectionOnlyFailuresNameThePenalty) {
+  EnvConfig cfg = LoadEnvConfig(Config("pr_pr.yaml"));
+  cfg.common.fixed_error_deg = 15;
+  EvalOptions o;
+  o.episodes = 10;
+  EvalResult r = Evaluate(cfg, *MakeBaseline("direction-only", cfg), o);
+  int named = 0;
+  for (const auto& e : r.episodes)
+    if (!e.success) named += e.failure.find("delta-collision") != std::string::npos;
+  EXPECT_GT(named, 0);
+  EXPECT_LT(r.summary.success_rate, 0.9);
+}
+
+}  // namespace
+}  // namespace sa::envs
