@@ -67,7 +67,7 @@ std::string StateBytes(const Trainer& t) {
 
 TEST(Trainer, LearnsTheToyTask) {
   TrainConfig c = ToyConfig();
-  Trainer t(c, Toy(), 2);
+  Trainer t(c, Toy(), 1);
   t.Start();
   const EvalSummary before = Summarize(t.Evaluate(50, 99));
   IterationStats st;
@@ -117,6 +117,7 @@ TEST(Run, ResumeThroughRunFolderMatchesOneRun) {
   c.eval_every_steps = 2048;
   RunOptions o;
   o.progress_line = false;
+  o.threads = 1;
   o.out_dir = TempDir("full");
   RunTraining(c, Toy(), o);
   // Half, then resume to the full budget.
@@ -158,6 +159,7 @@ TEST(Run, StopFlagSavesAndReturns) {
   std::atomic<bool> stop{true};
   RunOptions o;
   o.progress_line = false;
+  o.threads = 1;
   o.out_dir = TempDir("stop");
   o.stop = &stop;
   RunResult r = RunTraining(c, Toy(), o);
@@ -170,6 +172,7 @@ TEST(Run, DivergenceFailsAndKeepsTheLastGoodCheckpoint) {
   TrainConfig c = ToyConfig();
   RunOptions o;
   o.progress_line = false;
+  o.threads = 1;
   o.out_dir = TempDir("nan");
   // Each env turns its observation to NaN after 1000 steps (iteration 8 of 512 steps).
   try {
