@@ -22,7 +22,7 @@ ppo:
 policy:
   hidden: [64, 64]
   activation: tanh
-  log_std_init: 0.0
+  log_std_init: -1.0      # std 0.37 (SB3 default 0 explores too wildly here: 1.0 of a unit action)
 normalize:
   obs: true
   reward: true
