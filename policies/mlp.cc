@@ -1,5 +1,7 @@
 #include "policies/mlp.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 
@@ -160,36 +162,63 @@ SA_INLINE void ForwardT(const Mlp& mlp, const double* in, MlpWorkspace& ws, doub
   if (n > 0) std::memcpy(out, x, sizeof(double) * mlp.layers[n - 1].w.rows());
 }
 
+// The kernel's inner step (acc += w * broadcast(x)) on data that stay in L1: the arithmetic peak
+// of this path, in multiply-adds. Returns the sum so the work cannot be optimised away.
+template <int W>
+SA_INLINE double PeakT(int64_t columns) {
+  using D = typename Vec<W>::D;
+  constexpr int kAcc = 8;
+  alignas(64) double w[kAcc * W];
+  alignas(64) double x[64];
+  for (int i = 0; i < kAcc * W; ++i) w[i] = 1e-3 * (i % 7);
+  for (int i = 0; i < 64; ++i) x[i] = 1e-3 * (i % 5);
+  D acc[kAcc] = {};
+  for (int64_t k = 0; k < columns; ++k) {
+    const D xk = Splat<D>(x[k & 63]);
+    for (int a = 0; a < kAcc; ++a) acc[a] = acc[a] + Load<D>(w + a * W) * xk;
+  }
+  double s = 0;
+  for (int a = 0; a < kAcc; ++a)
+    for (int l = 0; l < W; ++l) s += acc[a][l];
+  return s;
+}
+
 using ForwardFn = void (*)(const Mlp&, const double*, MlpWorkspace&, double*);
 using TanhFn = void (*)(double*, int);
+using PeakFn = double (*)(int64_t);
 
 void ForwardSse2(const Mlp& m, const double* in, MlpWorkspace& ws, double* out) {
   ForwardT<2>(m, in, ws, out);
 }
 void TanhSse2(double* x, int n) { TanhArray<2>(x, n); }
+double PeakSse2(int64_t c) { return PeakT<2>(c); }
 #ifdef SA_ISA_DISPATCH
 __attribute__((target("avx2"))) void ForwardAvx2(const Mlp& m, const double* in,
                                                  MlpWorkspace& ws, double* out) {
   ForwardT<4>(m, in, ws, out);
 }
 __attribute__((target("avx2"))) void TanhAvx2(double* x, int n) { TanhArray<4>(x, n); }
+__attribute__((target("avx2"))) double PeakAvx2(int64_t c) { return PeakT<4>(c); }
 __attribute__((target("avx512f"))) void ForwardAvx512(const Mlp& m, const double* in,
                                                       MlpWorkspace& ws, double* out) {
   ForwardT<8>(m, in, ws, out);
 }
 __attribute__((target("avx512f"))) void TanhAvx512(double* x, int n) { TanhArray<8>(x, n); }
+__attribute__((target("avx512f"))) double PeakAvx512(int64_t c) { return PeakT<8>(c); }
 #endif
 
 struct Kernel {
   const char* name;
   ForwardFn forward;
   TanhFn tanh;
+  PeakFn peak;
+  int lanes;
 };
 
-constexpr Kernel kSse2{"sse2", ForwardSse2, TanhSse2};
+constexpr Kernel kSse2{"sse2", ForwardSse2, TanhSse2, PeakSse2, 2};
 #ifdef SA_ISA_DISPATCH
-constexpr Kernel kAvx2{"avx2", ForwardAvx2, TanhAvx2};
-constexpr Kernel kAvx512{"avx512", ForwardAvx512, TanhAvx512};
+constexpr Kernel kAvx2{"avx2", ForwardAvx2, TanhAvx2, PeakAvx2, 4};
+constexpr Kernel kAvx512{"avx512", ForwardAvx512, TanhAvx512, PeakAvx512, 8};
 #endif
 
 Kernel BestKernel() {
@@ -233,6 +262,23 @@ void MlpForward(const Mlp& mlp, const double* in, MlpWorkspace& ws, double* out)
 namespace internal {
 
 std::string KernelPath() { return ActiveKernel().name; }
+
+int KernelLanes() { return ActiveKernel().lanes; }
+
+double PeakMultiplyAddsPerNs() {
+  using Clock = std::chrono::steady_clock;
+  const int64_t columns = 2000000;  // 8 accumulators x lanes multiply-adds per column
+  const int lanes = ActiveKernel().lanes;
+  double best = 0;
+  volatile double sink = 0;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t0 = Clock::now();
+    sink = sink + ActiveKernel().peak(columns);
+    const double ns = std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+    best = std::max(best, double(columns) * 8 * lanes / ns);
+  }
+  return best;
+}
 
 std::vector<std::string> AvailableKernelPaths() {
   std::vector<std::string> out = {"sse2"};

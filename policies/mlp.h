@@ -63,6 +63,11 @@ namespace internal {
 /// (the best the CPU supports, chosen once). All paths give identical bits.
 std::string KernelPath();
 std::vector<std::string> AvailableKernelPaths();
+/// Doubles per vector of the active path (8, 4 or 2).
+int KernelLanes();
+/// The active path's measured arithmetic peak in multiply-adds per nanosecond: the kernel's inner
+/// step (separate multiply and add, vectorised) on data resident in L1 (benchmarks; ~10 ms).
+double PeakMultiplyAddsPerNs();
 /// Switches the path (tests and benchmarks only; not thread-safe). False if unavailable.
 bool SetKernelPath(const std::string& name);
 }  // namespace internal

@@ -265,6 +265,7 @@ class Reader {
     if (H5Tis_variable_str(file_type) > 0) {
       Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
       H5Tset_size(mem.get(), H5T_VARIABLE);
+      H5Tset_cset(mem.get(), H5Tget_cset(file_type));
       std::vector<char*> ptrs(count, nullptr);
       if (read(mem.get(), ptrs.data()) < 0) Fail(what, "cannot be read (" + h5::LastError() + ")");
       for (size_t i = 0; i < count; ++i) out[i] = ptrs[i] ? ptrs[i] : "";
@@ -276,6 +277,7 @@ class Reader {
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mem.get(), size);
     H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
+    H5Tset_cset(mem.get(), H5Tget_cset(file_type));
     std::vector<char> buf(size * count, 0);
     if (read(mem.get(), buf.data()) < 0) Fail(what, "cannot be read (" + h5::LastError() + ")");
     for (size_t i = 0; i < count; ++i) {
@@ -398,7 +400,10 @@ std::shared_ptr<const Policy> Policy::LoadImage(const std::string& image,
     if (!fapl.ok() || H5Pset_fapl_core(fapl.get(), 1 << 16, 0) < 0 ||
         H5Pset_file_image(fapl.get(), const_cast<char*>(image.data()), image.size()) < 0)
       throw InputError(name + ": HDF5 cannot open the file image (" + h5::LastError() + ")");
-    Handle file(H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
+    // The core driver must not find a file of this name on disk: use a name that cannot exist.
+    static int counter = 0;
+    const std::string image_name = "/nonexistent/skillagents-policy-image-" + std::to_string(counter++);
+    Handle file(H5Fopen(image_name.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
     if (!file.ok()) throw InputError(name + ": HDF5 cannot open the file (" + h5::LastError() + ")");
     data = ReadPolicy(file.get(), name);
   }

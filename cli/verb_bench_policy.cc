@@ -1,0 +1,184 @@
+// `skillagent bench policy --policy FILE.h5 [--json FILE]`: latency of one Policy::Act call
+// (median, p99), allocations per call, and the arithmetic bound of the matrix products.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <new>
+#include <random>
+
+#include "cli/verb.h"
+#include "common/config.h"
+#include "common/json.h"
+#include "policies/policy.h"
+
+// Allocation counting for this benchmark: a replacement global operator new that counts calls
+// on the calling thread. It is weak, so any other replacement elsewhere in the binary wins
+// without a link error; the benchmark then detects that counting is off and reports null.
+namespace {
+thread_local uint64_t g_new_calls = 0;
+}
+__attribute__((weak)) void* operator new(std::size_t n) {
+  ++g_new_calls;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+__attribute__((weak)) void* operator new[](std::size_t n) {
+  ++g_new_calls;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+__attribute__((weak)) void operator delete(void* p) noexcept { std::free(p); }
+__attribute__((weak)) void operator delete[](void* p) noexcept { std::free(p); }
+__attribute__((weak)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+__attribute__((weak)) void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+struct BenchArgs {
+  std::string policy;
+  int64_t calls = 200000;
+  int repeats = 5;
+  std::string kernel;
+  std::string json;
+};
+
+double Percentile(std::vector<double> v, double q) {
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+void RunBench(const BenchArgs& a) {
+  using namespace sa;
+  using Clock = std::chrono::steady_clock;
+  if (!a.kernel.empty() && !policies::internal::SetKernelPath(a.kernel))
+    throw InputError("--kernel: '" + a.kernel + "' is not available on this CPU");
+  auto policy = policies::Policy::Load(a.policy);
+  policies::PolicyWorkspace ws(*policy);
+  const int o = policy->obs_dim(), n_act = policy->act_dim();
+  // Observations from the file's reference set, cycled (realistic, in range).
+  const auto& ref = policy->data().reference_obs;
+  const int nref = policy->data().reference_count;
+  std::vector<double> action(n_act);
+  for (int i = 0; i < 20000; ++i) policy->Act(&ref[size_t(i % nref) * o], ws, action.data());
+
+  // Timer overhead (an empty timed region).
+  std::vector<double> empty(20000);
+  for (double& e : empty) {
+    const auto t0 = Clock::now();
+    const auto t1 = Clock::now();
+    e = std::chrono::duration<double, std::nano>(t1 - t0).count();
+  }
+  const double timer_ns = Percentile(empty, 0.5);
+
+  Json runs = Json::MakeArray();
+  std::vector<double> medians, p99s, means;
+  for (int r = 0; r < a.repeats; ++r) {
+    std::vector<double> t(a.calls);
+    const auto start = Clock::now();
+    for (int64_t i = 0; i < a.calls; ++i) {
+      const double* obs = &ref[size_t(i % nref) * o];
+      const auto t0 = Clock::now();
+      policy->Act(obs, ws, action.data());
+      const auto t1 = Clock::now();
+      t[i] = std::chrono::duration<double, std::nano>(t1 - t0).count();
+    }
+    const double wall = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    // Back-to-back calls without per-call timers: mean time per call.
+    const auto b0 = Clock::now();
+    for (int64_t i = 0; i < a.calls; ++i) policy->Act(&ref[size_t(i % nref) * o], ws, action.data());
+    const double mean = std::chrono::duration<double, std::nano>(Clock::now() - b0).count() / a.calls;
+    (void)wall;
+    medians.push_back(Percentile(t, 0.5));
+    p99s.push_back(Percentile(t, 0.99));
+    means.push_back(mean);
+    Json run = Json::MakeObject();
+    run["median_ns"] = medians.back();
+    run["p99_ns"] = p99s.back();
+    run["mean_back_to_back_ns"] = mean;
+    runs.Push(run);
+    std::cerr << "bench policy: run " << r + 1 << "/" << a.repeats << ": median " << medians.back()
+              << " ns, p99 " << p99s.back() << " ns, back-to-back mean " << mean << " ns\n";
+  }
+
+  // Allocations per call (operator new), with a self-check that counting is live.
+  const uint64_t n0 = g_new_calls;
+  for (int i = 0; i < 10000; ++i) policy->Act(&ref[size_t(i % nref) * o], ws, action.data());
+  const uint64_t allocs = g_new_calls - n0;
+  auto* probe = new std::vector<double>(1);
+  const bool counting = g_new_calls > n0 + allocs;
+  delete probe;
+
+  // Arithmetic bound: multiply-adds of the matrix products at the kernel's measured peak.
+  int64_t macs = 0, tanh_count = 0, weight_bytes = 0;
+  std::string shape = std::to_string(o);
+  const auto& layers = policy->data().actor.layers;
+  for (size_t i = 0; i < layers.size(); ++i) {
+    macs += layers[i].w.rows() * layers[i].w.cols();
+    weight_bytes += 8 * (layers[i].w.size() + layers[i].b.size());
+    if (i + 1 < layers.size()) tanh_count += layers[i].w.rows();
+    shape += "-" + std::to_string(layers[i].w.rows());
+  }
+  const double peak = policies::internal::PeakMultiplyAddsPerNs();
+  const double bound_ns = macs / peak;
+  const double median = Percentile(medians, 0.5);
+  const double p99 = Percentile(p99s, 0.5);
+
+  std::printf("policy %s (%s, %s)\n", a.policy.c_str(), policy->skill().c_str(), shape.c_str());
+  std::printf("  Act latency: median %.0f ns, p99 %.0f ns (median of %d runs x %lld calls; "
+              "timer overhead %.0f ns included)\n",
+              median, p99, a.repeats, static_cast<long long>(a.calls), timer_ns);
+  std::printf("  back-to-back mean %.0f ns per call\n", Percentile(means, 0.5));
+  if (counting)
+    std::printf("  allocations per call: %.4f\n", double(allocs) / 10000);
+  else
+    std::printf("  allocations per call: not measured (operator new is replaced elsewhere)\n");
+  std::printf("  arithmetic bound: %lld multiply-adds at %.1f per ns (%s kernel, %d lanes) = "
+              "%.0f ns (+%lld tanh); median is %.1fx the bound; weights %lld bytes\n",
+              static_cast<long long>(macs), peak, policies::internal::KernelPath().c_str(),
+              policies::internal::KernelLanes(), bound_ns, static_cast<long long>(tanh_count),
+              median / bound_ns, static_cast<long long>(weight_bytes));
+  std::printf("  PyTorch side by side: not run (python3-torch is not installed; compare with "
+              "Debian's python3-torch when present)\n");
+  if (!a.json.empty()) {
+    Json j = Json::MakeObject();
+    j["policy"] = a.policy;
+    j["skill"] = policy->skill();
+    j["network"] = shape;
+    j["kernel"] = policies::internal::KernelPath();
+    j["calls_per_run"] = static_cast<int64_t>(a.calls);
+    j["runs"] = runs;
+    j["median_ns"] = median;
+    j["p99_ns"] = p99;
+    j["mean_back_to_back_ns"] = Percentile(means, 0.5);
+    j["timer_overhead_ns"] = timer_ns;
+    j["allocations_per_call"] = counting ? Json(double(allocs) / 10000) : Json();
+    j["multiply_adds"] = static_cast<int64_t>(macs);
+    j["tanh_per_call"] = static_cast<int64_t>(tanh_count);
+    j["weight_bytes"] = static_cast<int64_t>(weight_bytes);
+    j["peak_multiply_adds_per_ns"] = peak;
+    j["arithmetic_bound_ns"] = bound_ns;
+    j["median_over_bound"] = median / bound_ns;
+    j["pytorch"] = Json();
+    WriteJson(a.json, j);
+  }
+}
+
+void SetupBenchPolicy(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  auto* cmd = app.add_subcommand("policy", "Latency of one Policy::Act call of a policy file");
+  cmd->add_option("--policy", args->policy, "Policy file (.h5)")->required();
+  cmd->add_option("--calls", args->calls, "Timed calls per run")->check(CLI::Range(100, 100000000));
+  cmd->add_option("--repeats", args->repeats, "Runs (the median over runs is reported)")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--kernel", args->kernel, "Force a kernel path: avx512, avx2 or sse2");
+  cmd->add_option("--json", args->json, "Write results as JSON to FILE ('-' for stdout)");
+  cmd->callback([args] { RunBench(*args); });
+}
+
+}  // namespace
+SA_REGISTER_VERB("bench policy", SetupBenchPolicy);

@@ -1,0 +1,12 @@
+# Writes policy files (docs/policy-format.md) from PolicyData, and from trainer checkpoints.
+set(sa_export_sources policy_writer.cc)
+if(TARGET sa_ppo)
+  list(APPEND sa_export_sources from_checkpoint.cc)
+endif()
+sa_library(sa_export ${sa_export_sources})
+target_link_libraries(sa_export PUBLIC sa_policies sa_common PRIVATE ${HDF5_C_LIBRARIES})
+target_include_directories(sa_export PRIVATE ${HDF5_INCLUDE_DIRS})
+if(TARGET sa_ppo)
+  target_link_libraries(sa_export PUBLIC sa_ppo)
+  target_compile_definitions(sa_export PUBLIC SA_EXPORT_HAVE_PPO=1)
+endif()

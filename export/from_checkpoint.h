@@ -1,0 +1,24 @@
+// Filling policy-file data from a trainer checkpoint (ppo/checkpoint.h).
+#pragma once
+
+#include <string>
+
+#include "export/policy_writer.h"
+#include "policies/policy.h"
+#include "ppo/checkpoint.h"
+
+namespace sa::exporter {
+
+/// Converts a loaded checkpoint policy: actor, log-std, frozen obs normalisation, names and
+/// provenance (configs, steps, seed, version). Also fills the reference set with the actions the
+/// trainer's own deterministic controller (ppo::PolicyController) computes, so that loading the
+/// file proves trainer/runtime parity. `source` is recorded (e.g. "runs/pr_pr best checkpoint").
+policies::PolicyData PolicyDataFromCheckpoint(const ppo::CheckpointPolicy& checkpoint,
+                                              const std::string& source,
+                                              const ExportOptions& options = {});
+
+/// ppo::LoadCheckpointPolicy(run_or_file) then PolicyDataFromCheckpoint. InputError on bad input.
+policies::PolicyData LoadCheckpointAsPolicyData(const std::string& run_or_file,
+                                                const ExportOptions& options = {});
+
+}  // namespace sa::exporter
