@@ -11,6 +11,10 @@ ContactEnv::ContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel
   data_ = mj_makeData(model_.get());
   hand_.Bind(model_.get());
   spec_.name = cfg_.common.skill;
+  program_ = skills::CompileSkill(cfg_.common.skill);
+  thresholds_.delta_zero_n = cfg_.common.delta_zero_n;
+  thresholds_.delta_collision_n = cfg_.common.delta_collision_n;
+  skills::ValidateThresholds(thresholds_);
   spec_.max_steps = cfg_.common.max_steps;
 }
 
@@ -85,6 +89,22 @@ void ContactEnv::FirePenalty(const std::string& reason) {
   penalty_ = true;
   metrics_.overforce = true;
   metrics_.failure = reason + " at step " + std::to_string(t_);
+}
+
+bool ContactEnv::CheckSkill(const Vec3& f, const Vec3& s, const Vec3& t, const Vec3& u,
+                            double pos_s, double goal_s, double tol_s) {
+  skills::Measurements m;
+  skills::SetDragFromForce(f.data(), s.data(), t.data(), u.data(), &m);
+  m.position = {pos_s, 0, 0};
+  m.goal = {goal_s, 0, 0};
+  skills::Thresholds th = thresholds_;
+  th.goal_tolerance[0] = tol_s;
+  skills::Evaluation e = skills::Evaluate(program_, th, m, /*with_reason=*/false);
+  if (e.penalty && !penalty_) {
+    e = skills::Evaluate(program_, th, m, /*with_reason=*/true);
+    FirePenalty(e.Reason());
+  }
+  return e.reward;
 }
 
 void ContactEnv::EndEpisode(bool success) {

@@ -10,6 +10,7 @@
 #include "envs/env.h"
 #include "envs/env_config.h"
 #include "envs/scene.h"
+#include "skills/reward.h"
 
 namespace sa::envs {
 
@@ -45,6 +46,12 @@ class ContactEnv : public Env {
   void RecordStep(const Vec3& f_world, double f_normal, const Vec3& dir_est, const Vec3& dir_true);
   /// Marks the first penalty of the episode.
   void FirePenalty(const std::string& reason);
+  /// Evaluates the skill's reward program (skills/ library, compiled from the paper's rules) on
+  /// this step: the force on the hand f in the skill's frame (s along the motion, t, u
+  /// orthogonal) and the position along s against goal-s. A fired penalty is recorded with the
+  /// library's reason. Returns whether the reward (goal) condition holds.
+  bool CheckSkill(const Vec3& f, const Vec3& s, const Vec3& t, const Vec3& u, double pos_s,
+                  double goal_s, double tol_s);
   /// Ends the episode's metrics (success, step count).
   void EndEpisode(bool success);
   /// Effective stiffness of the hand weld and a contact in series, N/m.
@@ -52,6 +59,8 @@ class ContactEnv : public Env {
 
   EnvConfig cfg_;
   EnvSpec spec_;
+  skills::RewardProgram program_;
+  skills::Thresholds thresholds_;
   std::shared_ptr<mjModel> model_;  // per-env copy: randomised per episode
   mjData* data_ = nullptr;
   Hand hand_;

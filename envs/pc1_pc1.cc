@@ -51,6 +51,9 @@ void Pc1Pc1Env::Reset(uint64_t episode_seed, double* obs) {
   n_obs_ = TiltAbout(n_true_, DrawErrorRad(), Uniform(0, 2 * M_PI));
   d_ = (Vec3::UnitX() - Vec3::UnitX().dot(n_obs_) * n_obs_).normalized();
   sum_sq_err_ = 0;
+  travel_ = 0;
+  planned_travel_ = 0;
+  for (int t = 0; t < cc.max_steps; ++t) planned_travel_ += StepLength(t);
   Observe(Vec3::Zero(), obs);
 }
 
@@ -83,31 +86,31 @@ StepResult Pc1Pc1Env::Step(const double* action, double* obs) {
   sum_sq_err_ += err * err;
   metrics_.force_rmse_n = std::sqrt(sum_sq_err_ / t_);
 
-  // The paper's PC1-PC1 reward: -f_max on overforce (f_desk > f_max, i.e. F-u > delta-collision)
-  // or detachment (F-u < delta-zero); else f_max/2 - f_desk; +f_max/2 when t_max is reached.
+  // The skill's conditions (skills/ library): F-u > delta-collision or F-u < delta-zero (detached)
+  // along the observed normal; S = goal-s AND T = goal-t when the wipe's planned path (t_max
+  // steps) is done. The paper's RL reward adds f_desk > f_max as the collision test.
+  travel_ += StepLength(t_ - 1);
+  const bool goal = CheckSkill(f, d_, n_obs_.cross(d_), n_obs_, travel_, planned_travel_, 1e-9);
   const double f_desk = ForceErrorSteps(f);
-  const double fu = f.dot(n_obs_);
+  const bool detached = f.dot(n_obs_) < cc.delta_zero_n;
+  if (f_desk > pc.f_max) FirePenalty("f_desk > f_max (F-u > delta-collision)");
   StepResult r;
-  if (f_desk > pc.f_max) {
-    FirePenalty("f_desk > f_max (F-u > delta-collision)");
-    r.reward = -pc.f_max;
-    r.terminated = true;
-  } else if (fu < cc.delta_zero_n) {
-    FirePenalty("F-u < delta-zero (detached)");
-    metrics_.overforce = false;
-    metrics_.detached = true;
+  if (penalty_) {
+    metrics_.detached = detached;
+    metrics_.overforce = !detached;
     r.reward = -pc.f_max;
     r.terminated = true;
   } else {
     r.reward = pc.f_max / 2.0 - f_desk;
-    if (t_ >= cc.max_steps) {
+    if (goal) {
       r.reward += pc.f_max / 2.0;
       r.terminated = true;
     }
   }
   metrics_.episode_return += r.reward;
-  if (r.terminated) {
-    EndEpisode(t_ >= cc.max_steps);
+  if (!r.terminated && t_ >= cc.max_steps) r.truncated = true;  // cannot happen: goal at t_max
+  if (r.terminated || r.truncated) {
+    EndEpisode(goal);
     r.success = metrics_.success;
   }
   Observe(f, obs);

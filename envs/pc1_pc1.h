@@ -25,6 +25,7 @@ class Pc1Pc1Env : public ContactEnv {
   Vec3 p_cmd_;
   Quat q_cmd_;
   double sum_sq_err_ = 0;
+  double travel_ = 0, planned_travel_ = 0;  // along d: position S and goal-s
 };
 
 }  // namespace sa::envs

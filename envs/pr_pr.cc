@@ -106,11 +106,11 @@ StepResult PrPrEnv::Step(const double* action, double* obs) {
   commanded_travel_ += len;
   RecordStep(f, f.norm(), c_, axis_);
 
-  // PR-PR penalties (paper 4.3): F-t > delta-collision or F-u > delta-collision.
-  const double ft = std::fabs(f.dot(t_axis_)), fu = std::fabs(f.dot(u_axis_));
-  if (ft > cc.delta_collision_n) FirePenalty("F-t > delta-collision");
-  if (fu > cc.delta_collision_n) FirePenalty("F-u > delta-collision");
-
+  // The skill's conditions (skills/ library): penalties F-t, F-u > delta-collision; the goal
+  // S = goal-s is the commanded travel along the true axis, within (1 - goal_fraction) of it.
+  const double travel = (hand_.ToolPos(data_) - p_start_).dot(axis_);
+  const bool goal = CheckSkill(f, axis_, t_axis_, u_axis_, travel, commanded_travel_,
+                               (1 - cfg_.pr_pr.goal_fraction) * commanded_travel_);
   StepResult r;
   r.reward = -f.norm();
   metrics_.episode_return += r.reward;
@@ -122,10 +122,8 @@ StepResult PrPrEnv::Step(const double* action, double* obs) {
     r.truncated = true;
   }
   if (r.terminated || r.truncated) {
-    const double travel = (hand_.ToolPos(data_) - p_start_).dot(axis_);
-    if (!penalty_ && travel < cfg_.pr_pr.goal_fraction * commanded_travel_)
-      metrics_.failure = "travel " + std::to_string(travel) + " m < goal";
-    EndEpisode(travel >= cfg_.pr_pr.goal_fraction * commanded_travel_);
+    if (!penalty_ && !goal) metrics_.failure = "travel " + std::to_string(travel) + " m < goal";
+    EndEpisode(goal);
     r.success = metrics_.success;
   }
   Observe(f, obs);

@@ -6,6 +6,8 @@ namespace sa::envs {
 
 namespace {
 constexpr double kHandleOffsetY = -0.06;  // handle stands off the door plate (models/training/rv_rv.xml)
+// "S = goal-s" holds within this angle; a 5 mm step turns the door by at most 0.72 deg (r = 0.4 m).
+constexpr double kGoalToleranceRad = 1.0 * M_PI / 180.0;
 }
 
 RvRvEnv::RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
@@ -92,15 +94,16 @@ StepResult RvRvEnv::Step(const double* action, double* obs) {
   Vec3 tangent, radial;
   DoorFrame(&tangent, &radial);
   RecordStep(f, f.norm(), c_, tangent);
-  // RV-RV penalties: F-t (radial, the hinge's constraint) or F-u (along the hinge axis).
-  if (std::fabs(f.dot(radial)) > cc.delta_collision_n) FirePenalty("F-t > delta-collision");
-  if (std::fabs(f.z()) > cc.delta_collision_n) FirePenalty("F-u > delta-collision");
-
+  // The skill's conditions (skills/ library): F-t (radial, the hinge's constraint) or F-u (along
+  // the hinge axis) > delta-collision; S = goal-s is the opening angle (rad, section 3.7).
+  const double goal_rad = cfg_.rv_rv.goal_angle_deg * M_PI / 180.0;
+  const double opening_rad = OpeningDeg() * M_PI / 180.0;
+  const bool goal =
+      CheckSkill(f, tangent, radial, Vec3::UnitZ(), opening_rad, goal_rad, kGoalToleranceRad);
   StepResult r;
   r.reward = -f.norm();
   metrics_.episode_return += r.reward;
   metrics_.final_dir_error_deg = AngleDeg(c_, tangent);
-  const bool goal = OpeningDeg() >= cfg_.rv_rv.goal_angle_deg;
   if (f.norm() > cc.safety_stop_n) {
     r.terminated = true;
     FirePenalty("safety stop |f| > " + std::to_string(static_cast<int>(cc.safety_stop_n)) + " N");
