@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 #include "common/config.h"
+#include "common/json.h"
 #include "envs/baselines.h"
 
 namespace sa::cli {
@@ -38,9 +41,91 @@ void PrintSummaryTable(const std::vector<envs::EvalResult>& results) {
   std::fflush(stdout);
 }
 
+namespace {
+
+Json TraceJson(const std::vector<envs::StepTrace>& trace) {
+  Json steps = Json::MakeArray();
+  for (const auto& s : trace) {
+    Json j;
+    j["f"] = std::vector<double>{s.f_world[0], s.f_world[1], s.f_world[2]};
+    j["f_normal"] = s.f_normal_n;
+    j["dir_est"] = std::vector<double>{s.dir_est[0], s.dir_est[1], s.dir_est[2]};
+    j["dir_true"] = std::vector<double>{s.dir_true[0], s.dir_true[1], s.dir_true[2]};
+    j["pos"] = std::vector<double>{s.hand_pos[0], s.hand_pos[1], s.hand_pos[2]};
+    steps.Push(j);
+  }
+  return steps;
+}
+
+std::vector<std::string> BaselineNames(const envs::EnvConfig& cfg) {
+  if (cfg.common.skill == "PC1-PC1") return {"open-loop", "classical"};
+  return {"open-loop", "direction-only", "classical"};
+}
+
+}  // namespace
+
 void WriteReport(const std::string& dir, const std::string& env_path, const envs::EnvConfig& cfg,
                  const envs::Controller& extra, const envs::EvalResult& main_result, int threads) {
-  throw InputError("--report: not implemented yet");
+  std::filesystem::create_directories(dir);
+  std::vector<std::unique_ptr<envs::Controller>> ctrls;
+  for (const auto& n : BaselineNames(cfg)) ctrls.push_back(envs::MakeBaseline(n, cfg));
+  bool extra_is_baseline = false;
+  for (const auto& c : ctrls) extra_is_baseline |= c->name() == extra.name();
+  if (!extra_is_baseline) ctrls.push_back(extra.Clone());
+
+  Json data;
+  data["env"] = cfg.common.skill;
+  data["config"] = env_path;
+  data["max_error_deg"] = cfg.common.max_error_deg;
+  data["delta_collision_n"] = cfg.common.delta_collision_n;
+  if (cfg.common.skill == "PC1-PC1") data["target_force_n"] = cfg.pc1.target_force_n;
+  Json runs = Json::MakeArray();
+  std::vector<envs::EvalResult> table;
+  for (const auto& c : ctrls) {
+    std::fprintf(stderr, "report: %s ...\n", c->name().c_str());
+    envs::EvalOptions o = main_result.options;
+    o.trace_episodes = 4;
+    envs::EvalResult r = envs::Evaluate(cfg, *c, o);
+    table.push_back(r);
+    Json run = envs::SummaryJson(r);
+    Json traces = Json::MakeArray();
+    for (size_t k = 0; k < r.traces.size(); ++k) {
+      Json t;
+      t["error_angle_deg"] = r.episodes[k].error_angle_deg;
+      t["success"] = r.episodes[k].success;
+      t["steps"] = TraceJson(r.traces[k]);
+      traces.Push(t);
+    }
+    run["traces"] = traces;
+    // Success against the demonstration error: a sweep from 0 to 30 degrees.
+    Json sweep = Json::MakeArray();
+    for (int deg = 0; deg <= 30; deg += 5) {
+      envs::EnvConfig fixed = cfg;
+      fixed.common.fixed_error_deg = deg;
+      envs::EvalOptions so;
+      so.episodes = 50;
+      so.seed = main_result.options.seed + 1000 + deg;
+      so.threads = threads;
+      envs::EvalResult sr = envs::Evaluate(fixed, *c, so);
+      Json pt;
+      pt["error_deg"] = deg;
+      pt["success_rate"] = sr.summary.success_rate;
+      pt["mean_abs_force_n"] = sr.summary.mean_abs_force_n;
+      sweep.Push(pt);
+    }
+    run["sweep"] = sweep;
+    runs.Push(run);
+  }
+  data["runs"] = runs;
+  const std::string data_path = dir + "/data.json";
+  WriteJson(data_path, data);
+  std::printf("report comparison (%d episodes, seed %llu):\n", main_result.options.episodes,
+              static_cast<unsigned long long>(main_result.options.seed));
+  PrintSummaryTable(table);
+  const std::string cmd = "/usr/bin/python3 '" + SourceDir() + "/scripts/report.py' '" + data_path +
+                          "' '" + dir + "'";
+  if (std::system(cmd.c_str()) != 0) throw JobFailed("report: " + cmd + " failed");
+  std::fprintf(stderr, "report: %s/index.html\n", dir.c_str());
 }
 
 }  // namespace sa::cli

@@ -1,0 +1,129 @@
+// `skillagent tune`: grid search of the classical baseline's gains on an env config. Ranks by
+// success rate, then by mean |f| (PR-PR, RV-RV) or force RMSE (PC1-PC1); --write stores the best
+// gains and the search's result in the config's `classical:` section.
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "cli/eval_common.h"
+#include "cli/verb.h"
+#include "common/config.h"
+#include "common/json.h"
+#include "envs/baselines.h"
+#include "envs/evaluate.h"
+
+namespace sa::cli {
+namespace {
+
+struct TuneArgs {
+  std::string env;
+  int episodes = 100;
+  int64_t seed = 777;  // not the evaluation seed: tune and evaluate on different episodes
+  int threads = 2;
+  bool write = false;
+  std::string json;
+};
+
+struct Candidate {
+  double a, b;  // (direction_gain, lateral_gain_m_per_n) or (kp, ki)
+  envs::EvalSummary s;
+};
+
+double Cost(const std::string& skill, const envs::EvalSummary& s) {
+  return skill == "PC1-PC1" ? s.force_rmse_n : s.mean_abs_force_n;
+}
+
+/// Replaces `key: value` inside the config's classical: block (keeps comments elsewhere).
+std::string SetClassicalKey(std::string text, const std::string& key, const std::string& value) {
+  std::regex re("(\\nclassical:[^]*?\\n  " + key + ": )[^\\n]*");
+  if (std::regex_search(text, re)) return std::regex_replace(text, re, "$1" + value);
+  std::regex block("(\\nclassical:\\n)");
+  return std::regex_replace(text, block, "$1  " + key + ": " + value + "\n");
+}
+
+void RunTune(const TuneArgs& a) {
+  if (a.episodes < 1) throw InputError("--episodes: must be at least 1");
+  envs::EnvConfig cfg = envs::LoadEnvConfig(a.env);
+  const bool pc1 = cfg.common.skill == "PC1-PC1";
+  // Grids around the feasibility study's gains (notes/contact-skill-physics.md): PI kp = 0.5 /
+  // K_eff, ki = 0.1 / K_eff; admittance k = 0.02, lateral gamma / K_eff with gamma = 0.5.
+  const std::vector<double> ga = pc1 ? std::vector<double>{1e-4, 1.5e-4, 2e-4, 2.5e-4, 3e-4}
+                                     : std::vector<double>{0.01, 0.02, 0.05, 0.1};
+  const std::vector<double> gb = pc1 ? std::vector<double>{0, 1e-5, 2e-5, 4e-5}
+                                     : std::vector<double>{5e-5, 1e-4, 2e-4, 3e-4};
+  envs::EvalOptions opt;
+  opt.episodes = a.episodes;
+  opt.seed = static_cast<uint64_t>(a.seed);
+  opt.threads = a.threads;
+  std::vector<Candidate> all;
+  std::printf("%-12s %-12s %8s %10s\n", pc1 ? "kp_m_per_n" : "dir_gain", pc1 ? "ki_m_per_n" : "lat_m_per_n",
+              "success", pc1 ? "rmseN" : "mean|f|N");
+  for (double x : ga) {
+    for (double y : gb) {
+      envs::EnvConfig c = cfg;
+      if (pc1) {
+        c.classical.kp_m_per_n = x;
+        c.classical.ki_m_per_n = y;
+      } else {
+        c.classical.direction_gain = x;
+        c.classical.lateral_gain_m_per_n = y;
+      }
+      envs::EvalResult r = envs::Evaluate(c, *envs::MakeBaseline("classical", c), opt);
+      all.push_back({x, y, r.summary});
+      std::printf("%-12g %-12g %8.3f %10.3f\n", x, y, r.summary.success_rate, Cost(c.common.skill, r.summary));
+    }
+  }
+  const Candidate* best = &all[0];
+  for (const auto& c : all) {
+    if (c.s.success_rate > best->s.success_rate ||
+        (c.s.success_rate == best->s.success_rate &&
+         Cost(cfg.common.skill, c.s) < Cost(cfg.common.skill, best->s)))
+      best = &c;
+  }
+  char summary[256];
+  std::snprintf(summary, sizeof summary,
+                "skillagent tune: %zu candidates x %d episodes, seed %lld: success %.3f, %s %.3f",
+                all.size(), a.episodes, static_cast<long long>(a.seed), best->s.success_rate,
+                pc1 ? "force_rmse_n" : "mean_abs_force_n", Cost(cfg.common.skill, best->s));
+  std::printf("best: %g %g (%s)\n", best->a, best->b, summary);
+  Json j;
+  j["env"] = cfg.common.skill;
+  j[pc1 ? "kp_m_per_n" : "direction_gain"] = best->a;
+  j[pc1 ? "ki_m_per_n" : "lateral_gain_m_per_n"] = best->b;
+  j["success_rate"] = best->s.success_rate;
+  j["cost"] = Cost(cfg.common.skill, best->s);
+  j["summary"] = summary;
+  if (!a.json.empty()) WriteJson(a.json, j);
+  if (a.write) {
+    std::string text = ReadFile(a.env);
+    auto num = [](double v) {
+      std::ostringstream ss;
+      ss << v;
+      return ss.str();
+    };
+    text = SetClassicalKey(text, pc1 ? "kp_m_per_n" : "direction_gain", num(best->a));
+    text = SetClassicalKey(text, pc1 ? "ki_m_per_n" : "lateral_gain_m_per_n", num(best->b));
+    text = SetClassicalKey(text, "tuned", std::string("\"") + summary + "\"");
+    envs::ParseEnvConfig(text, a.env);  // never write a config that does not read back
+    WriteFileAtomic(a.env, text);
+    std::fprintf(stderr, "tune: wrote the best gains to %s\n", a.env.c_str());
+  }
+}
+
+void SetupTune(CLI::App& app) {
+  auto args = std::make_shared<TuneArgs>();
+  auto* cmd = app.add_subcommand("tune", "Grid-search the classical baseline's gains");
+  cmd->add_option("--env", args->env, "Env config")->required();
+  cmd->add_option("--episodes", args->episodes, "Episodes per candidate");
+  cmd->add_option("--seed", args->seed, "Seed of the tuning episodes (default 777, not the eval seed)");
+  cmd->add_option("--threads", args->threads, "Worker threads");
+  cmd->add_flag("--write", args->write, "Store the best gains and the result in the config");
+  cmd->add_option("--json", args->json, "Write the best candidate as JSON ('-' for stdout)");
+  cmd->callback([args] { RunTune(*args); });
+}
+
+}  // namespace
+}  // namespace sa::cli
+
+SA_REGISTER_VERB("tune", sa::cli::SetupTune);

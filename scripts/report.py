@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""Turns the data.json written by `skillagent eval --report DIR` into PNG plots and index.html.
+
+Run with Debian's /usr/bin/python3 (python3-matplotlib, python3-numpy).
+"""
+import html
+import json
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+COLORS = {"open-loop": "tab:red", "direction-only": "tab:orange", "classical": "tab:blue"}
+
+
+def color(name):
+    return COLORS.get(name, "tab:green")
+
+
+def angle_deg(a, b):
+    dot = sum(x * y for x, y in zip(a, b))
+    cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    return math.degrees(math.atan2(math.sqrt(sum(c * c for c in cross)), dot))
+
+
+def force_profiles(data, out):
+    runs = data["runs"]
+    pc1 = data["env"] == "PC1-PC1"
+    fig, axes = plt.subplots(1, len(runs), figsize=(4.2 * len(runs), 3.4), sharey=True)
+    for ax, run in zip(axes, runs):
+        for tr in run["traces"]:
+            steps = tr["steps"]
+            y = [s["f_normal"] if pc1 else math.sqrt(sum(v * v for v in s["f"])) for s in steps]
+            ax.plot(range(1, len(y) + 1), y, lw=1.2,
+                    label=f'{tr["error_angle_deg"]:.1f} deg' + ("" if tr["success"] else " (fail)"))
+        ax.axhline(data["delta_collision_n"], color="k", ls="--", lw=0.8, label="delta-collision")
+        if pc1:
+            ax.axhline(data["target_force_n"], color="gray", ls=":", lw=0.8, label="f_c")
+        ax.set_title(run["controller"])
+        ax.set_xlabel("control step")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("normal force F-u [N]" if pc1 else "|f| on the hand [N]")
+    fig.suptitle(f'{data["env"]}: force profiles (step means, world frame)')
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def direction_plot(data, out):
+    runs = data["runs"]
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    for run in runs:
+        for i, tr in enumerate(run["traces"]):
+            y = [angle_deg(s["dir_est"], s["dir_true"]) for s in tr["steps"]]
+            ax.plot(range(1, len(y) + 1), y, color=color(run["controller"]), lw=1,
+                    label=run["controller"] if i == 0 else None)
+    ax.set_xlabel("control step")
+    ax.set_ylabel("direction error [deg]")
+    what = "observed normal vs true normal" if data["env"] == "PC1-PC1" else "estimate c_t vs true direction"
+    ax.set_title(f'{data["env"]}: {what}')
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def sweep_plot(data, out):
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    for run in data["runs"]:
+        x = [p["error_deg"] for p in run["sweep"]]
+        y = [p["success_rate"] for p in run["sweep"]]
+        ax.plot(x, y, "o-", color=color(run["controller"]), label=run["controller"])
+    ax.axvline(data["max_error_deg"], color="gray", ls=":", lw=0.8, label="training max error")
+    ax.set_xlabel("demonstration error angle [deg]")
+    ax.set_ylabel("success rate (50 episodes)")
+    ax.set_ylim(-0.03, 1.03)
+    ax.set_title(f'{data["env"]}: success against the error angle')
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def write_html(data, out_dir):
+    keys = [k for k in data["runs"][0] if k not in ("traces", "sweep", "env")]
+    rows = []
+    for run in data["runs"]:
+        cells = []
+        for k in keys:
+            v = run.get(k)
+            cells.append(f"<td>{v:.3f}</td>" if isinstance(v, float) else f"<td>{html.escape(str(v))}</td>")
+        rows.append("<tr>" + "".join(cells) + "</tr>")
+    head = "".join(f"<th>{html.escape(k)}</th>" for k in keys)
+    extra = ""
+    if (out_dir / "training.png").exists():
+        extra = '<h2>Training curve</h2><img src="training.png">'
+    page = f"""<!doctype html><html><head><meta charset="utf-8"><title>{data['env']} report</title>
+<style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}
+td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}</style></head><body>
+<h1>{html.escape(data['env'])}: evaluation report</h1>
+<p>Env config: <code>{html.escape(data['config'])}</code>. Same episodes for every controller.</p>
+<table><tr>{head}</tr>{''.join(rows)}</table>
+<h2>Force profiles</h2><img src="force_profiles.png">
+<h2>Direction estimate</h2><img src="direction.png">
+<h2>Success against the demonstration error</h2><img src="sweep.png">
+{extra}
+</body></html>"""
+    (out_dir / "index.html").write_text(page)
+
+
+def main():
+    data = json.loads(Path(sys.argv[1]).read_text())
+    out_dir = Path(sys.argv[2])
+    force_profiles(data, out_dir / "force_profiles.png")
+    direction_plot(data, out_dir / "direction.png")
+    sweep_plot(data, out_dir / "sweep.png")
+    write_html(data, out_dir)
+
+
+if __name__ == "__main__":
+    main()
