@@ -3,7 +3,6 @@
 // gains and the search's result in the config's `classical:` section.
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "cli/eval_common.h"
@@ -34,12 +33,28 @@ double Cost(const std::string& skill, const envs::EvalSummary& s) {
   return skill == "PC1-PC1" ? s.force_rmse_n : s.mean_abs_force_n;
 }
 
-/// Replaces `key: value` inside the config's classical: block (keeps comments elsewhere).
-std::string SetClassicalKey(std::string text, const std::string& key, const std::string& value) {
-  std::regex re("(\\nclassical:[^]*?\\n  " + key + ": )[^\\n]*");
-  if (std::regex_search(text, re)) return std::regex_replace(text, re, "$1" + value);
-  std::regex block("(\\nclassical:\\n)");
-  return std::regex_replace(text, block, "$1  " + key + ": " + value + "\n");
+/// Sets `key: value` inside the config's top-level classical: block, line by line, keeping
+/// everything else (comments included) as it is.
+std::string SetClassicalKey(const std::string& text, const std::string& key,
+                            const std::string& value) {
+  std::vector<std::string> lines;
+  std::stringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  size_t i = 0;
+  while (i < lines.size() && lines[i].rfind("classical:", 0) != 0) ++i;
+  if (i == lines.size()) lines.push_back("classical:");
+  size_t end = i + 1;
+  bool done = false;
+  for (; end < lines.size() && (lines[end].rfind("  ", 0) == 0 || lines[end].empty()); ++end) {
+    if (lines[end].rfind("  " + key + ":", 0) == 0) {
+      lines[end] = "  " + key + ": " + value;
+      done = true;
+    }
+  }
+  if (!done) lines.insert(lines.begin() + static_cast<long>(end), "  " + key + ": " + value);
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
 }
 
 void RunTune(const TuneArgs& a) {

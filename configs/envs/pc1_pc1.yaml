@@ -35,4 +35,5 @@ action:
   dn_max_m: 0.003
 classical:
   kp_m_per_n: 0.0002
-  ki_m_per_n: 0.00004
+  ki_m_per_n: 2e-05
+  tuned: "skillagent tune: 20 candidates x 200 episodes, seed 777: success 1.000, force_rmse_n 0.991"

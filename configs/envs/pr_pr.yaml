@@ -36,5 +36,6 @@ action:
   yield_max_m: 0.005
 classical:
   direction_gain: 0.02
-  lateral_gain_m_per_n: 0.0001
+  lateral_gain_m_per_n: 0.0002
   dead_band_n: 0.5
+  tuned: "skillagent tune: 16 candidates x 200 episodes, seed 777: success 1.000, mean_abs_force_n 0.848"
