@@ -26,9 +26,11 @@ if(SA_PPO_NATIVE)
   if(SA_HAS_MARCH_NATIVE)
     # EIGEN_MAX_ALIGN_BYTES=16 keeps Eigen's heap layout (and so its ABI) identical to the other
     # translation units compiled for baseline x86-64; otherwise a matrix allocated here with
-    # 64-byte alignment and freed elsewhere corrupts the heap.
+    # 64-byte alignment and freed elsewhere corrupts the heap. -ffp-contract=off: GCC would fuse
+    # a*b+c into an FMA in scalar code but not always in Eigen's packet code, so results would
+    # depend on where Eigen peels for alignment, i.e. on heap addresses (breaks bit-exact resume).
     set_source_files_properties(learner.cc PROPERTIES
-      COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized"
+      COMPILE_OPTIONS "-march=native;-ffp-contract=off;-Wno-maybe-uninitialized"
       COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16")
   endif()
 endif()

@@ -60,6 +60,7 @@ Learner::Learner(const ParamLayout& layout, int max_batch, int shards, int threa
     w.logp_old.resize(m);
     w.adv.resize(m);
     w.ret.resize(m);
+    w.inv_std.resize(s.act_dim);
     w.grad.resize(layout.size);
   }
 }
@@ -110,7 +111,10 @@ void Learner::RunShard(Shard& s, const double* params, const RolloutView& data, 
   // Policy head: z = (a - mu) / sigma, logp = -0.5 |z|^2 - sum log sigma - k/2 log 2 pi.
   CMapV log_std(params + layout_.log_std, ad);
   double sum_log_std = 0;
-  for (int k = 0; k < ad; ++k) sum_log_std += log_std[k];
+  for (int k = 0; k < ad; ++k) {
+    sum_log_std += log_std[k];
+    s.inv_std[k] = std::exp(-log_std[k]);
+  }
   const Eigen::MatrixXd& mu = s.ha.back();
   auto dmu = s.d0.topLeftCorner(ad, m);
   double* g_log_std = s.grad.data() + layout_.log_std;
@@ -119,7 +123,7 @@ void Learner::RunShard(Shard& s, const double* params, const RolloutView& data, 
   for (int j = 0; j < m; ++j) {
     double zz = 0;
     for (int k = 0; k < ad; ++k) {
-      const double z = (s.a(k, j) - mu(k, j)) * std::exp(-log_std[k]);
+      const double z = (s.a(k, j) - mu(k, j)) * s.inv_std[k];
       dmu(k, j) = z;
       zz += z * z;
     }
@@ -135,7 +139,7 @@ void Learner::RunShard(Shard& s, const double* params, const RolloutView& data, 
     for (int k = 0; k < ad; ++k) {
       const double z = dmu(k, j);
       g_log_std[k] += g * (z * z - 1.0);
-      dmu(k, j) = g * z * std::exp(-log_std[k]);
+      dmu(k, j) = g * z * s.inv_std[k];
     }
   }
   Backward(layout_.actor, s.ha, s, m, params, s.grad.data());
@@ -235,10 +239,13 @@ void Adam::Step(double lr, const double* grad, double* params) {
   const double step = lr / bc1;
   const double sqrt_bc2 = std::sqrt(bc2);
   const int n = static_cast<int>(m.size());
+  double* __restrict mm = m.data();
+  double* __restrict vv = v.data();
   for (int i = 0; i < n; ++i) {
-    m[i] = beta1 * m[i] + (1.0 - beta1) * grad[i];
-    v[i] = beta2 * v[i] + (1.0 - beta2) * grad[i] * grad[i];
-    params[i] -= step * m[i] / (std::sqrt(v[i]) / sqrt_bc2 + eps);
+    const double g = grad[i];
+    mm[i] = beta1 * mm[i] + (1.0 - beta1) * g;
+    vv[i] = beta2 * vv[i] + (1.0 - beta2) * g * g;
+    params[i] -= step * mm[i] / (std::sqrt(vv[i]) / sqrt_bc2 + eps);
   }
 }
 

@@ -71,6 +71,7 @@ class Learner {
     std::vector<Eigen::MatrixXd> ha, hc;        // per layer outputs (actor, critic)
     Eigen::MatrixXd d0, d1;                     // backward deltas (max_width x m)
     Eigen::VectorXd logp_old, adv, ret;         // m
+    Eigen::VectorXd inv_std;                    // act_dim
     Eigen::VectorXd grad;                       // layout.size
     double pg_sum = 0, v_sum = 0, kl_sum = 0, clip_count = 0;
   };
