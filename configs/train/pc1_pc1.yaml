@@ -2,14 +2,14 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pc1_pc1.yaml
 n_envs: 8
-total_steps: 600000
+total_steps: 300000
 seed: 1
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
   batch_size: 256         # minibatch
   n_epochs: 10
   learning_rate: 3.0e-4
-  lr_schedule: constant
+  lr_schedule: linear     # anneal to 0 at total_steps (a clear gain on PR-PR)
   gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
