@@ -9,7 +9,7 @@ ppo:
   batch_size: 256         # minibatch
   n_epochs: 10
   learning_rate: 3.0e-4
-  lr_schedule: linear     # anneal to 0 at total_steps (a clear gain on PR-PR)
+  lr_schedule: linear     # annealed to 0 at total_steps
   gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
