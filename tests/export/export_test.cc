@@ -13,7 +13,10 @@
 #include "tests/export/test_util.h"
 #ifdef SA_EXPORT_HAVE_PPO
 #include "export/from_checkpoint.h"
+#include "envs/factory.h"
+#include "policies/policy_controller.h"
 #include "ppo/checkpoint.h"
+#include "ppo/evaluate.h"
 #include "ppo/policy_controller.h"
 #endif
 
@@ -185,6 +188,39 @@ TEST(PolicyExport, RuntimeEqualsTrainerBitForBitOn10000Observations) {
     EXPECT_LT(clipped, 5000);
     EXPECT_EQ(p->data().skill, "RV-RV");
     EXPECT_EQ(p->data().train_steps, 1000);
+  }
+}
+
+// `eval --policy FILE.h5` and `eval --checkpoint` give the same metrics to the last digit: the
+// same episodes of the PR-PR env through the checkpoint's controller and the file's controller.
+TEST(PolicyExport, EvalThroughThePolicyFileEqualsTheCheckpoint) {
+  const std::string env = std::string(SA_SOURCE_DIR) + "/configs/envs/pr_pr.yaml";
+  auto envs = envs::MakeEnvs(env, 2);
+  const envs::EnvSpec& spec = envs[0]->spec();
+  PolicyData d0 = policies::RandomPolicyData(spec.obs_dim, {64, 64}, spec.act_dim, 4);
+  ppo::CheckpointPolicy c;
+  c.skill = spec.name;
+  c.obs_dim = spec.obs_dim;
+  c.act_dim = spec.act_dim;
+  c.obs_names = spec.obs_names;
+  c.act_names = spec.act_names;
+  c.actor = d0.actor;
+  c.log_std = Eigen::VectorXd::Constant(spec.act_dim, -1.0);
+  c.obs_norm.mean = Eigen::VectorXd::Zero(spec.obs_dim);
+  c.obs_norm.var = Eigen::VectorXd::Constant(spec.obs_dim, 0.3);
+  c.kind = "best";
+  const ppo::PolicyController from_checkpoint(std::make_shared<const ppo::CheckpointPolicy>(c));
+  const policies::PolicyController from_file(
+      Policy::LoadImage(exporter::PolicyFileImage(exporter::PolicyDataFromCheckpoint(c, "t")), "t.h5"));
+  const auto a = ppo::RunEpisodes(envs, from_checkpoint, 12345, 6);
+  const auto b = ppo::RunEpisodes(envs, from_file, 12345, 6);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].steps, b[i].steps);
+    EXPECT_EQ(a[i].success, b[i].success);
+    EXPECT_EQ(a[i].episode_return, b[i].episode_return);  // exact, not near
+    EXPECT_EQ(a[i].mean_abs_force_n, b[i].mean_abs_force_n);
+    EXPECT_EQ(a[i].peak_force_n, b[i].peak_force_n);
   }
 }
 #endif
