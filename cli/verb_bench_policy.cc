@@ -142,8 +142,25 @@ void RunBench(const BenchArgs& a) {
               static_cast<long long>(macs), peak, policies::internal::KernelPath().c_str(),
               policies::internal::KernelLanes(), bound_ns, static_cast<long long>(tanh_count),
               median / bound_ns, static_cast<long long>(weight_bytes));
-  std::printf("  PyTorch side by side: not run (python3-torch is not installed; compare with "
-              "Debian's python3-torch when present)\n");
+  // PyTorch side by side, only when Debian's python3-torch is importable (never installed here).
+  double torch_median = -1, torch_p99 = -1;
+  std::string torch_status = "python3-torch is not importable by /usr/bin/python3: not run";
+  if (std::system("/usr/bin/python3 -c 'import torch, h5py, numpy' >/dev/null 2>&1") == 0) {
+    const std::string cmd = "/usr/bin/python3 " + SourceDir() + "/scripts/policy_reference.py '" +
+                            a.policy + "' --bench-torch " + std::to_string(std::min<int64_t>(a.calls, 20000));
+    if (FILE* f = popen(cmd.c_str(), "r")) {
+      if (std::fscanf(f, "torch_median_ns %lf p99_ns %lf", &torch_median, &torch_p99) == 2)
+        torch_status = "measured";
+      else
+        torch_status = "the PyTorch script failed";
+      pclose(f);
+    }
+  }
+  if (torch_median > 0)
+    std::printf("  PyTorch batch-1 forward (1 thread): median %.0f ns, p99 %.0f ns; Act is %.1fx "
+                "faster\n", torch_median, torch_p99, torch_median / median);
+  else
+    std::printf("  PyTorch side by side: %s\n", torch_status.c_str());
   if (!a.json.empty()) {
     Json j = Json::MakeObject();
     j["policy"] = a.policy;
@@ -163,7 +180,12 @@ void RunBench(const BenchArgs& a) {
     j["peak_multiply_adds_per_ns"] = peak;
     j["arithmetic_bound_ns"] = bound_ns;
     j["median_over_bound"] = median / bound_ns;
-    j["pytorch"] = Json();
+    Json torch = Json::MakeObject();
+    torch["status"] = torch_status;
+    torch["median_ns"] = torch_median > 0 ? Json(torch_median) : Json();
+    torch["p99_ns"] = torch_p99 > 0 ? Json(torch_p99) : Json();
+    torch["speedup_median"] = torch_median > 0 ? Json(torch_median / median) : Json();
+    j["pytorch"] = torch;
     WriteJson(a.json, j);
   }
 }

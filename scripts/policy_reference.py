@@ -115,6 +115,39 @@ def compare(name, got, want, rtol, atol):
     return ok, worst
 
 
+def bench_torch(pol, calls):
+    """Median and p99 of one batch-1 forward (normalisation, MLP, clip) in PyTorch, 1 thread."""
+    import time
+    import torch
+    torch.set_num_threads(1)
+    layers = []
+    for i, (k, b) in enumerate(zip(pol.kernels, pol.biases)):
+        lin = torch.nn.Linear(k.shape[0], k.shape[1]).double()
+        with torch.no_grad():
+            lin.weight.copy_(torch.from_numpy(k.T.copy()))
+            lin.bias.copy_(torch.from_numpy(b))
+        layers.append(lin)
+        if i + 1 < len(pol.kernels):
+            layers.append(torch.nn.Tanh())
+    net = torch.nn.Sequential(*layers).eval()
+    mean = torch.from_numpy(pol.mean)
+    std = torch.from_numpy(np.sqrt(pol.var + pol.eps))
+    low, high = torch.from_numpy(pol.low), torch.from_numpy(pol.high)
+    obs = [torch.from_numpy(o.copy()).unsqueeze(0) for o in pol.ref_obs]
+    times = []
+    with torch.no_grad():
+        for i in range(calls + 1000):
+            x = obs[i % len(obs)]
+            t0 = time.perf_counter_ns()
+            z = torch.clamp((x - mean) / std, -pol.clip, pol.clip)
+            a = torch.max(torch.min(net(z), high), low)
+            t1 = time.perf_counter_ns()
+            if i >= 1000:
+                times.append(t1 - t0)
+    times.sort()
+    print(f"torch_median_ns {times[len(times) // 2]} p99_ns {times[int(0.99 * (len(times) - 1))]}")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("policy")
@@ -123,7 +156,13 @@ def main():
     p.add_argument("--rtol", type=float, default=1e-5)
     p.add_argument("--atol", type=float, default=1e-9)
     p.add_argument("--json", help="write results as JSON to FILE")
+    p.add_argument("--bench-torch", type=int, metavar="CALLS",
+                   help="time PyTorch's batch-1 forward of the same network (needs torch) and "
+                        "print 'torch_median_ns X p99_ns Y'")
     a = p.parse_args()
+    if a.bench_torch:
+        bench_torch(Policy(a.policy), a.bench_torch)
+        return
     try:
         pol = Policy(a.policy)
     except (OSError, KeyError) as e:
