@@ -5,6 +5,9 @@
 # not a test: it takes (skills x seeds) training runs.
 #   bench/train_all.sh [BUILD_DIR] [THREADS]
 set -euo pipefail
+# On a shared or oversubscribed machine, spinning OpenMP threads starve each other (PR-PR with
+# --threads 2: 454 steps/s spinning vs 3201 passive): sleep instead of spinning.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 cd "$(dirname "$0")/.."
 build=${1:-build}
 threads=${2:-2}
