@@ -121,7 +121,9 @@ class Policy {
   void ActWithNoise(const double* obs, const double* noise, PolicyWorkspace& ws,
                     double* action) const;
   /// Stochastic action drawing noise from the caller's generator (any uniform random bit
-  /// generator, e.g. std::mt19937_64). No heap allocation.
+  /// generator, e.g. std::mt19937_64) through std::normal_distribution (whose algorithm is the
+  /// standard library's: use ActWithNoise for noise reproducible across platforms). No heap
+  /// allocation.
   template <class Rng>
   void ActStochastic(const double* obs, PolicyWorkspace& ws, Rng& rng, double* action) const {
     std::normal_distribution<double> n01(0.0, 1.0);
