@@ -8,15 +8,34 @@
 #include "common/config.h"
 #include "common/json.h"
 #include "envs/baselines.h"
+#include "envs/factory.h"
+#include "ppo/checkpoint.h"
+#include "ppo/policy_controller.h"
 
 namespace sa::cli {
+
+void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, const std::string& skill,
+                        int obs_dim, int act_dim) {
+  const envs::EnvSpec spec = envs::MakeEnvs(cfg, 1)[0]->spec();
+  if (skill != spec.name || obs_dim != spec.obs_dim || act_dim != spec.act_dim)
+    throw InputError(file + ": policy for " + skill + " (obs " + std::to_string(obs_dim) + ", act " +
+                     std::to_string(act_dim) + ") does not fit env " + cfg.file + " (" + spec.name +
+                     ", obs " + std::to_string(spec.obs_dim) + ", act " +
+                     std::to_string(spec.act_dim) + ")");
+}
 
 std::unique_ptr<envs::Controller> MakeController(const envs::EnvConfig& cfg,
                                                  const std::string& baseline,
                                                  const std::string& checkpoint,
                                                  const std::string& policy) {
-  if (!checkpoint.empty() || !policy.empty())
-    throw InputError("--checkpoint/--policy: trained policies are not supported by this build");
+  if (!checkpoint.empty() && !policy.empty())
+    throw InputError("--checkpoint and --policy: give one of them");
+  if (!checkpoint.empty()) {
+    auto p = std::make_shared<const ppo::CheckpointPolicy>(ppo::LoadCheckpointPolicy(checkpoint));
+    CheckPolicyFitsEnv(cfg, checkpoint, p->skill, p->obs_dim, p->act_dim);
+    return std::make_unique<ppo::PolicyController>(p);
+  }
+  if (!policy.empty()) throw InputError("--policy: not supported by this build yet");
   return envs::MakeBaseline(baseline, cfg);
 }
 

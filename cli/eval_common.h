@@ -18,6 +18,10 @@ std::unique_ptr<envs::Controller> MakeController(const envs::EnvConfig& cfg,
                                                  const std::string& checkpoint,
                                                  const std::string& policy);
 
+/// InputError naming `file` unless a policy for (skill, obs_dim, act_dim) fits the env config.
+void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, const std::string& skill,
+                        int obs_dim, int act_dim);
+
 /// One row per result: controller, success rate, forces and the env's specific metrics.
 void PrintSummaryTable(const std::vector<envs::EvalResult>& results);
 

@@ -22,12 +22,13 @@ struct EvalArgs {
   int threads = 2;
   double error_deg = -1;
   std::string json, report;
+  std::string termination;
 };
 
 void RunEval(const EvalArgs& a) {
   if (a.episodes < 1) throw InputError("--episodes: must be at least 1");
   if (a.threads < 1) throw InputError("--threads: must be at least 1");
-  envs::EnvConfig cfg = envs::LoadEnvConfig(a.env);
+  envs::EnvConfig cfg = envs::LoadEnvConfig(a.env, a.termination);
   if (a.error_deg >= 0) cfg.common.fixed_error_deg = a.error_deg;
   std::unique_ptr<envs::Controller> ctrl = MakeController(cfg, a.controller, a.checkpoint, a.policy);
   envs::EvalOptions opt;
@@ -56,6 +57,9 @@ void SetupEval(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads");
   cmd->add_option("--error-deg", args->error_deg,
                   "Fix the demonstration error angle (degrees) instead of drawing it");
+  cmd->add_option("--termination", args->termination,
+                  "Terminal variant reusing the skill's policy (section 4.3): OP-PR, PR-OP, OR-RV, "
+                  "RV-OR");
   cmd->add_option("--json", args->json, "Write the metrics as JSON to FILE ('-' for stdout)");
   cmd->add_option("--report", args->report, "Write an HTML report with plots to DIR");
   cmd->callback([args] { RunEval(*args); });

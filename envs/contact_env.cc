@@ -11,7 +11,7 @@ ContactEnv::ContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel
   data_ = mj_makeData(model_.get());
   hand_.Bind(model_.get());
   spec_.name = cfg_.common.skill;
-  program_ = skills::CompileSkill(cfg_.common.skill);
+  program_ = skills::CompileSkill(cfg_.common.termination);
   thresholds_.delta_zero_n = cfg_.common.delta_zero_n;
   thresholds_.delta_collision_n = cfg_.common.delta_collision_n;
   skills::ValidateThresholds(thresholds_);

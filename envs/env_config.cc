@@ -20,6 +20,11 @@ Range ReadRange(ConfigReader& r, const std::string& key, Range def, double min, 
 void ReadCommon(ConfigReader& r, CommonConfig& c) {
   c.skill = r.Choice("skill", "", {"PR-PR", "RV-RV", "PC1-PC1"});
   c.model_path = ResolveRelative(r.file(), r.RequiredString("model"));
+  const std::vector<std::string> variants =
+      c.skill == "PR-PR"   ? std::vector<std::string>{"PR-PR", "OP-PR", "PR-OP"}
+      : c.skill == "RV-RV" ? std::vector<std::string>{"RV-RV", "OR-RV", "RV-OR"}
+                           : std::vector<std::string>{"PC1-PC1"};
+  c.termination = r.Choice("termination", c.skill, variants);
 
   ConfigReader sim = r.Child("sim");
   c.timestep_s = sim.Double("timestep_s", c.timestep_s, 1e-5, 0.02);
@@ -50,6 +55,10 @@ void ReadCommon(ConfigReader& r, CommonConfig& c) {
 
   ConfigReader th = r.Child("thresholds");
   c.delta_zero_n = th.Double("delta_zero_n", c.delta_zero_n, 0, kInf);
+  if (c.skill != "PC1-PC1") {
+    c.variant_delta_zero_n = th.Double("variant_delta_zero_n", c.variant_delta_zero_n, 0, kInf);
+    if (c.termination != c.skill) c.delta_zero_n = c.variant_delta_zero_n;
+  }
   c.delta_collision_n = th.PositiveDouble("delta_collision_n", c.delta_collision_n);
   c.safety_stop_n = th.PositiveDouble("safety_stop_n", c.safety_stop_n);
   if (c.delta_collision_n <= c.delta_zero_n)
@@ -81,6 +90,9 @@ EnvConfig ParseConfig(ConfigReader r) {
       p.axis_tilt_deg = ReadRange(rnd, "axis_tilt_deg", p.axis_tilt_deg, 0, 45);
       p.clearance_m = ReadRange(rnd, "clearance_m", p.clearance_m, 0, 0.005);
       p.goal_fraction = th.Double("goal_fraction", p.goal_fraction, 0, 1);
+      if (c.common.termination == "PR-OP") p.stop_travel_m = {0.08, 0.15};
+      p.stop_travel_m = ReadRange(rnd, "stop_travel_m", p.stop_travel_m, -1, 1);
+      p.goal_travel_m = th.Double("goal_travel_m", p.goal_travel_m, 0, 1);
     } else {
       auto& p = c.rv_rv;
       p.direction_only = mode == "direction_only";
@@ -89,6 +101,8 @@ EnvConfig ParseConfig(ConfigReader r) {
       p.radius_m = ReadRange(rnd, "radius_m", p.radius_m, 0.1, 1.5);
       p.hinge_damping_nms = ReadRange(rnd, "hinge_damping_nms", p.hinge_damping_nms, 0, 100);
       p.goal_angle_deg = th.Double("goal_angle_deg", p.goal_angle_deg, 1, 120);
+      if (c.common.termination == "RV-OR") p.initial_angle_deg = {40, 60};
+      p.initial_angle_deg = ReadRange(rnd, "initial_angle_deg", p.initial_angle_deg, 0, 120);
     }
     c.classical.direction_gain = cl.Double("direction_gain", c.classical.direction_gain, 0, 1);
     c.classical.lateral_gain_m_per_n =
@@ -111,6 +125,14 @@ EnvConfig ParseConfig(ConfigReader r) {
 
 EnvConfig LoadEnvConfig(const std::string& path) { return ParseConfig(ConfigReader::FromFile(path)); }
 
+EnvConfig LoadEnvConfig(const std::string& path, const std::string& termination) {
+  if (termination.empty()) return LoadEnvConfig(path);
+  ConfigReader r = ConfigReader::FromFile(path);
+  YAML::Node node = r.node();
+  node["termination"] = termination;
+  return ParseConfig(ConfigReader(node, path, ""));
+}
+
 EnvConfig ParseEnvConfig(const std::string& yaml_text, const std::string& name) {
   return ParseConfig(ConfigReader::FromString(yaml_text, name));
 }
@@ -125,6 +147,7 @@ std::string EnvConfigToYaml(const EnvConfig& c) {
   e << YAML::BeginMap;
   e << YAML::Key << "skill" << YAML::Value << m.skill;
   e << YAML::Key << "model" << YAML::Value << m.model_path;
+  e << YAML::Key << "termination" << YAML::Value << m.termination;
   e << YAML::Key << "sim" << YAML::Value << YAML::BeginMap << YAML::Key << "timestep_s"
     << YAML::Value << m.timestep_s << YAML::Key << "substeps" << YAML::Value << m.substeps
     << YAML::EndMap;
@@ -150,9 +173,11 @@ std::string EnvConfigToYaml(const EnvConfig& c) {
   if (m.skill == "PR-PR") {
     range("axis_tilt_deg", c.pr_pr.axis_tilt_deg);
     range("clearance_m", c.pr_pr.clearance_m);
+    range("stop_travel_m", c.pr_pr.stop_travel_m);
   } else if (m.skill == "RV-RV") {
     range("radius_m", c.rv_rv.radius_m);
     range("hinge_damping_nms", c.rv_rv.hinge_damping_nms);
+    range("initial_angle_deg", c.rv_rv.initial_angle_deg);
   } else {
     range("surface_tilt_deg", c.pc1.surface_tilt_deg);
     range("initial_force_n", c.pc1.initial_force_n);
@@ -161,7 +186,11 @@ std::string EnvConfigToYaml(const EnvConfig& c) {
   e << YAML::Key << "thresholds" << YAML::Value << YAML::BeginMap << YAML::Key << "delta_zero_n"
     << YAML::Value << m.delta_zero_n << YAML::Key << "delta_collision_n" << YAML::Value
     << m.delta_collision_n << YAML::Key << "safety_stop_n" << YAML::Value << m.safety_stop_n;
-  if (m.skill == "PR-PR") e << YAML::Key << "goal_fraction" << YAML::Value << c.pr_pr.goal_fraction;
+  if (m.skill != "PC1-PC1")
+    e << YAML::Key << "variant_delta_zero_n" << YAML::Value << m.variant_delta_zero_n;
+  if (m.skill == "PR-PR")
+    e << YAML::Key << "goal_fraction" << YAML::Value << c.pr_pr.goal_fraction << YAML::Key
+      << "goal_travel_m" << YAML::Value << c.pr_pr.goal_travel_m;
   if (m.skill == "RV-RV") e << YAML::Key << "goal_angle_deg" << YAML::Value << c.rv_rv.goal_angle_deg;
   if (m.skill == "PC1-PC1")
     e << YAML::Key << "target_force_n" << YAML::Value << c.pc1.target_force_n << YAML::Key

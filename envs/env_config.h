@@ -12,7 +12,11 @@ using Range = std::pair<double, double>;
 
 /// Settings every contact-skill scene shares (paper section 4.2).
 struct CommonConfig {
-  std::string skill;            // "PR-PR", "RV-RV", "PC1-PC1"
+  std::string skill;            // "PR-PR", "RV-RV", "PC1-PC1": the trained policy's skill
+  // The skill whose termination the episode uses (section 4.3: a trained policy reused with
+  // another termination): PR-PR, OP-PR (drawer-open), PR-OP (drawer-close); RV-RV, OR-RV
+  // (door-open), RV-OR (door-close); PC1-PC1.
+  std::string termination;
   std::string model_path;       // MJCF, resolved relative to the config file
   double timestep_s = 0.005;    // physics dt
   int substeps = 10;            // physics steps per control step (control period = dt * substeps)
@@ -38,6 +42,10 @@ struct CommonConfig {
   double fixed_error_deg = -1;  // >= 0: always this error (sweeps); set by the evaluator
   // Thresholds of the skill's conditions (skills/ library): delta-zero, delta-collision.
   double delta_zero_n = 0.5;
+  // delta-zero of the terminal variants, which judge contact along the motion (F-s > delta-zero,
+  // F+s < delta-zero): it must clear the drag of sliding and of the compliant coupling's lag;
+  // 3 N is the paper's real-robot value (section 4.3.1). Replaces delta_zero_n for them.
+  double variant_delta_zero_n = 3.0;
   double delta_collision_n = 20;
   double safety_stop_n = 400;  // episode aborted (failure) above this |f|: protects the physics
 };
@@ -48,6 +56,8 @@ struct PrPrConfig {
   double yield_max_m = 0.005;   // lateral yield per component at action 1 (norm clamped to step_m)
   Range axis_tilt_deg{0, 10};   // channel pose: true axis tilted from +x
   Range clearance_m{0, 0.001};  // radial clearance between peg and channel
+  Range stop_travel_m{-1, -1};  // end stop this far ahead (PR-OP: the closed drawer); < 0: none
+  double goal_travel_m = 0.15;  // OP-PR: S = goal-s, the opened drawer
   double goal_fraction = 0.9;   // success: travel along the true axis >= this x commanded travel
 };
 
@@ -58,6 +68,7 @@ struct RvRvConfig {
   Range radius_m{0.4, 0.6};           // hinge to handle
   Range hinge_damping_nms{0.5, 2.0};  // N m s/rad
   double goal_angle_deg = 60;
+  Range initial_angle_deg{0, 0};  // RV-OR: the door starts open and closes onto its frame
 };
 
 struct Pc1Pc1Config {
@@ -89,6 +100,9 @@ struct EnvConfig {
 
 /// Reads an env config strictly (InputError naming file:line:column and key).
 EnvConfig LoadEnvConfig(const std::string& path);
+/// As above with the config's `termination` replaced (a terminal variant, e.g. "OP-PR"), so the
+/// variant's defaults apply; an empty string keeps the file's.
+EnvConfig LoadEnvConfig(const std::string& path, const std::string& termination);
 EnvConfig ParseEnvConfig(const std::string& yaml_text, const std::string& name);
 /// Every key with its resolved value, as YAML.
 std::string EnvConfigToYaml(const EnvConfig& c);

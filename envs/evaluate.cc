@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #ifdef SA_HAVE_OPENMP
 #include <omp.h>
 #endif
@@ -106,6 +107,13 @@ Json SummaryJson(const EvalResult& r) {
   }
   j["mean_return"] = s.mean_return;
   j["mean_steps"] = s.mean_steps;
+  // Why episodes failed: the first penalty's reason (without its step) or the missed goal.
+  std::map<std::string, int> reasons;
+  for (const auto& e : r.episodes)
+    if (!e.success) ++reasons[e.failure.substr(0, e.failure.find(" at step "))];
+  Json failures = Json::MakeObject();
+  for (const auto& [k, v] : reasons) failures[k] = v;
+  j["failures"] = failures;
   return j;
 }
 

@@ -34,6 +34,7 @@ PrPrEnv::PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& bas
   channel_body_ = BodyId(m, "channel");
   const char* walls[4] = {"wall_py", "wall_ny", "wall_pz", "wall_nz"};
   for (int i = 0; i < 4; ++i) walls_[i] = GeomId(m, walls[i]);
+  stop_ = GeomId(m, "stop");
   pegs_[0] = GeomId(m, "peg_back");
   pegs_[1] = GeomId(m, "peg_front");
   spec_.obs_dim = 7;
@@ -73,6 +74,10 @@ void PrPrEnv::Reset(uint64_t episode_seed, double* obs) {
   const int tool = hand_.tool_body();
   for (int w : walls_)
     SetGeomContact(m, w, tool, k, k * cc.contact_damping_ratio_s, cc.impedance_d, mu);
+  SetGeomContact(m, stop_, tool, k, k * cc.contact_damping_ratio_s, cc.impedance_d, mu);
+  // End stop (PR-OP): its face `stop_travel` ahead of the front sphere; far away when unset.
+  const double stop_travel = Uniform(cfg_.pr_pr.stop_travel_m);
+  m->geom_pos[3 * stop_] = stop_travel >= 0 ? 0.05 + kPegRadius + stop_travel + 0.005 : 10.0;
   for (int p : pegs_)
     SetGeomContact(m, p, channel_body_, k, k * cc.contact_damping_ratio_s, cc.impedance_d, mu);
 
@@ -106,11 +111,16 @@ StepResult PrPrEnv::Step(const double* action, double* obs) {
   commanded_travel_ += len;
   RecordStep(f, f.norm(), c_, axis_);
 
-  // The skill's conditions (skills/ library): penalties F-t, F-u > delta-collision; the goal
-  // S = goal-s is the commanded travel along the true axis, within (1 - goal_fraction) of it.
+  // The skill's conditions (skills/ library): penalties F-t, F-u > delta-collision. PR-PR's goal
+  // S = goal-s is the commanded travel along the true axis, within (1 - goal_fraction) of it,
+  // judged at the end of the fixed-length episode; the terminal variants end at their reward:
+  // OP-PR (drawer-open) F+s < delta-zero AND S = goal-s; PR-OP (drawer-close) F-s > delta-zero.
   const double travel = (hand_.ToolPos(data_) - p_start_).dot(axis_);
-  const bool goal = CheckSkill(f, axis_, t_axis_, u_axis_, travel, commanded_travel_,
-                               (1 - cfg_.pr_pr.goal_fraction) * commanded_travel_);
+  const bool pr_pr = cfg_.common.termination == "PR-PR";
+  const bool goal =
+      pr_pr ? CheckSkill(f, axis_, t_axis_, u_axis_, travel, commanded_travel_,
+                         (1 - cfg_.pr_pr.goal_fraction) * commanded_travel_)
+            : CheckSkill(f, axis_, t_axis_, u_axis_, travel, cfg_.pr_pr.goal_travel_m, cc.step_m);
   StepResult r;
   r.reward = -f.norm();
   metrics_.episode_return += r.reward;
@@ -118,6 +128,8 @@ StepResult PrPrEnv::Step(const double* action, double* obs) {
   if (f.norm() > cc.safety_stop_n) {
     r.terminated = true;
     FirePenalty("safety stop |f| > " + std::to_string(static_cast<int>(cc.safety_stop_n)) + " N");
+  } else if (!pr_pr && goal) {
+    r.terminated = true;
   } else if (t_ >= cc.max_steps) {
     r.truncated = true;
   }

@@ -33,6 +33,7 @@ class PrPrEnv : public ContactEnv {
   DirectionAction action_;
   int channel_body_;
   int walls_[4];
+  int stop_;
   int pegs_[2];
   Vec3 axis_, t_axis_, u_axis_;  // true constraint frame (S, T, U)
   Vec3 c_;                       // direction estimate

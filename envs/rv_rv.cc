@@ -39,6 +39,7 @@ void RvRvEnv::DoorFrame(Vec3* tangent, Vec3* radial) const {
                radius_ * std::sin(th) + kHandleOffsetY * std::cos(th), 0);
   *radial = h.normalized();
   *tangent = -Vec3::UnitZ().cross(*radial);
+  if (closing_) *tangent = -*tangent;
 }
 
 void RvRvEnv::Reset(uint64_t episode_seed, double* obs) {
@@ -59,10 +60,13 @@ void RvRvEnv::Reset(uint64_t episode_seed, double* obs) {
   const double k = Uniform(cc.contact_stiffness_n_per_m);
   SetWeld(m, grasp_eq_, k, k * cc.contact_damping_ratio_s, cc.impedance_d, k / 4);
 
-  p_cmd_ = Vec3(radius_, kHandleOffsetY, 0);
-  q_cmd_ = Quat::Identity();
+  // RV-OR starts with the door open by a drawn angle; the grasp turns with it.
+  closing_ = cfg_.common.termination == "RV-OR";
+  const double theta0 = -Uniform(cfg_.rv_rv.initial_angle_deg) * M_PI / 180.0;
+  q_cmd_ = Quat(Eigen::AngleAxisd(theta0, Vec3::UnitZ()));
+  p_cmd_ = q_cmd_ * Vec3(radius_, kHandleOffsetY, 0);
   hand_.Place(m, data_, p_cmd_, q_cmd_);
-  data_->qpos[hinge_qpos_] = 0;
+  data_->qpos[hinge_qpos_] = theta0;
   mj_forward(m, data_);
   Settle();
 
@@ -96,6 +100,8 @@ StepResult RvRvEnv::Step(const double* action, double* obs) {
   RecordStep(f, f.norm(), c_, tangent);
   // The skill's conditions (skills/ library): F-t (radial, the hinge's constraint) or F-u (along
   // the hinge axis) > delta-collision; S = goal-s is the opening angle (rad, section 3.7).
+  // OR-RV adds F+s < delta-zero to the goal; RV-OR ends when the frame stops the door
+  // (F-s > delta-zero).
   const double goal_rad = cfg_.rv_rv.goal_angle_deg * M_PI / 180.0;
   const double opening_rad = OpeningDeg() * M_PI / 180.0;
   const bool goal =

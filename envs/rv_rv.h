@@ -26,6 +26,7 @@ class RvRvEnv : public ContactEnv {
   DirectionAction action_;
   int door_body_, grasp_eq_, hinge_qpos_, hinge_dof_;
   double radius_ = 0.5;
+  bool closing_ = false;  // RV-OR: the door starts open and the hand closes it
   Vec3 c_, p_cmd_;
   Quat q_cmd_;
 };

@@ -16,6 +16,8 @@
       <geom name="wall_ny" type="box" size="0.35 0.005 0.03" pos="0.15 -0.016 0" contype="0" conaffinity="1" rgba="0.6 0.6 0.7 0.35"/>
       <geom name="wall_pz" type="box" size="0.35 0.03 0.005" pos="0.15 0 0.016" contype="0" conaffinity="1" rgba="0.6 0.6 0.7 0.35"/>
       <geom name="wall_nz" type="box" size="0.35 0.03 0.005" pos="0.15 0 -0.016" contype="0" conaffinity="1" rgba="0.6 0.6 0.7 0.35"/>
+      <!-- end stop (PR-OP: the closed drawer); moved into place per episode, far away otherwise -->
+      <geom name="stop" type="box" size="0.005 0.03 0.03" pos="10 0 0" contype="0" conaffinity="1" rgba="0.7 0.3 0.3 0.8"/>
     </body>
     <body name="target" mocap="true"/>
     <body name="hand">

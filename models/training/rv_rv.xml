@@ -11,7 +11,8 @@
     <light pos="0.3 -1.5 1.5" dir="0 0.6 -1"/>
     <geom name="frame" type="box" size="0.02 0.02 0.5" pos="-0.03 0.03 0" contype="0" conaffinity="0" rgba="0.5 0.4 0.3 1"/>
     <body name="door">
-      <joint name="hinge" type="hinge" axis="0 0 1" damping="1"/>
+      <!-- opening turns the door negative; the frame stops it at 0 (RV-OR: door-close) -->
+      <joint name="hinge" type="hinge" axis="0 0 1" damping="1" limited="true" range="-2.6 0"/>
       <inertial pos="0.35 0.015 0" mass="10" diaginertia="0.84 1.24 0.41"/>
       <geom name="plate" type="box" size="0.35 0.015 0.45" pos="0.35 0.015 0" contype="0" conaffinity="0" rgba="0.75 0.6 0.4 1"/>
       <geom name="handle" type="capsule" fromto="0.5 -0.06 -0.05 0.5 -0.06 0.05" size="0.012" contype="0" conaffinity="0" rgba="0.8 0.8 0.8 1"/>

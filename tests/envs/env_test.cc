@@ -155,3 +155,52 @@ TEST(Baselines, DirectionOnlyFailuresNameThePenalty) {
 
 }  // namespace
 }  // namespace sa::envs
+
+namespace sa::envs {
+namespace {
+
+// Terminal variants (paper section 4.3) reuse the skill's env with another skill's termination
+// from the library: the episode ends at that skill's reward condition.
+TEST(TerminalVariants, EndAtTheirOwnConditions) {
+  struct Case {
+    const char* config;
+    const char* termination;
+  };
+  for (const Case& c : {Case{"pr_pr.yaml", "OP-PR"}, Case{"pr_pr.yaml", "PR-OP"},
+                        Case{"rv_rv.yaml", "OR-RV"}, Case{"rv_rv.yaml", "RV-OR"}}) {
+    EnvConfig cfg = LoadEnvConfig(Config(c.config), c.termination);
+    EXPECT_EQ(cfg.common.termination, c.termination);
+    EXPECT_DOUBLE_EQ(cfg.common.delta_zero_n, cfg.common.variant_delta_zero_n);
+    EvalOptions o;
+    o.episodes = 12;
+    o.threads = 2;
+    EvalResult r = Evaluate(cfg, *MakeBaseline("classical", cfg), o);
+    EXPECT_GE(r.summary.success_rate, 0.9) << c.termination;
+    // They stop at their condition, before the time-out.
+    EXPECT_LT(r.summary.mean_steps, cfg.common.max_steps) << c.termination;
+  }
+  // The drawer-close stops at the end stop: the force along the motion exceeds delta-zero there.
+  EnvConfig cfg = LoadEnvConfig(Config("pr_pr.yaml"), "PR-OP");
+  auto envs = MakeEnvs(cfg, 1);
+  envs[0]->set_record_trace(true);
+  std::vector<double> obs(envs[0]->spec().obs_dim), act(envs[0]->spec().act_dim);
+  auto ctrl = MakeBaseline("classical", cfg);
+  envs[0]->Reset(5, obs.data());
+  StepResult s;
+  do {
+    ctrl->Act(obs.data(), act.data());
+    s = envs[0]->Step(act.data(), obs.data());
+  } while (!s.terminated && !s.truncated);
+  EXPECT_TRUE(s.terminated && s.success);
+  const StepTrace& last = envs[0]->trace().back();
+  const Vec3 f(last.f_world[0], last.f_world[1], last.f_world[2]);
+  const Vec3 axis(last.dir_true[0], last.dir_true[1], last.dir_true[2]);
+  EXPECT_GT(-f.dot(axis), cfg.common.delta_zero_n);
+}
+
+TEST(TerminalVariants, UnknownVariantIsAnInputError) {
+  EXPECT_THROW(LoadEnvConfig(Config("pr_pr.yaml"), "OR-RV"), InputError);
+}
+
+}  // namespace
+}  // namespace sa::envs
