@@ -9,6 +9,7 @@
 #include "common/json.h"
 #include "envs/baselines.h"
 #include "envs/factory.h"
+#include "policies/policy_controller.h"
 #include "ppo/checkpoint.h"
 #include "ppo/policy_controller.h"
 
@@ -35,7 +36,12 @@ std::unique_ptr<envs::Controller> MakeController(const envs::EnvConfig& cfg,
     CheckPolicyFitsEnv(cfg, checkpoint, p->skill, p->obs_dim, p->act_dim);
     return std::make_unique<ppo::PolicyController>(p);
   }
-  if (!policy.empty()) throw InputError("--policy: not supported by this build yet");
+  if (!policy.empty()) {
+    auto c = policies::LoadPolicyController(policy);
+    CheckPolicyFitsEnv(cfg, policy, c->policy().skill(), c->policy().obs_dim(),
+                       c->policy().act_dim());
+    return c;
+  }
   return envs::MakeBaseline(baseline, cfg);
 }
 
