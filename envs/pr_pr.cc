@@ -5,31 +5,13 @@
 
 namespace sa::envs {
 
-void DirectionAction::Apply(const double* a, const Vec3& c, double max_norm_m, Vec3* c_new,
-                            Vec3* yield_m) const {
-  const Vec3 dc(a[0] * dc_max, a[1] * dc_max, a[2] * dc_max);
-  Vec3 cn = c + dc;
-  const double n = cn.norm();
-  *c_new = n > 1e-9 ? Vec3(cn / n) : c;  // a correction that cancels c keeps the old direction
-  yield_m->setZero();
-  if (direction_only) return;
-  Vec3 y(a[3] * yield_max_m, a[4] * yield_max_m, a[5] * yield_max_m);
-  y -= y.dot(*c_new) * *c_new;
-  const double yn = y.norm();
-  if (yn > max_norm_m) y *= max_norm_m / yn;
-  *yield_m = y;
-}
-
 namespace {
 constexpr double kPegRadius = 0.01;
 constexpr double kWallHalfThickness = 0.005;
 }  // namespace
 
 PrPrEnv::PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
-    : ContactEnv(cfg, base) {
-  action_.direction_only = cfg_.pr_pr.direction_only;
-  action_.dc_max = cfg_.pr_pr.dc_max;
-  action_.yield_max_m = cfg_.pr_pr.yield_max_m;
+    : DirectionEnv(cfg, base, {cfg.pr_pr.direction_only, cfg.pr_pr.dc_max, cfg.pr_pr.yield_max_m}) {
   const mjModel* m = model_.get();
   channel_body_ = BodyId(m, "channel");
   const char* walls[4] = {"wall_py", "wall_ny", "wall_pz", "wall_nz"};
@@ -37,12 +19,6 @@ PrPrEnv::PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& bas
   stop_ = GeomId(m, "stop");
   pegs_[0] = GeomId(m, "peg_back");
   pegs_[1] = GeomId(m, "peg_front");
-  spec_.obs_dim = 7;
-  spec_.obs_names = {"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"};
-  spec_.act_dim = action_.dim();
-  spec_.act_names = {"dc_x", "dc_y", "dc_z"};
-  if (!action_.direction_only)
-    spec_.act_names.insert(spec_.act_names.end(), {"yield_x", "yield_y", "yield_z"});
 }
 
 void PrPrEnv::Reset(uint64_t episode_seed, double* obs) {
@@ -93,24 +69,11 @@ void PrPrEnv::Reset(uint64_t episode_seed, double* obs) {
   Observe(Vec3::Zero(), obs);
 }
 
-void PrPrEnv::Observe(const Vec3& f, double* obs) const {
-  for (int i = 0; i < 3; ++i) obs[i] = c_[i];
-  obs[6] = std::min(ObserveForce(f, obs + 3), 100.0);
-}
-
 StepResult PrPrEnv::Step(const double* action, double* obs) {
-  const CommonConfig& cc = cfg_.common;
-  const double len = StepLength(t_);
-  Vec3 c_new, yield;
-  action_.Apply(action, c_, len, &c_new, &yield);
-  const Vec3 p_next = p_cmd_ + len * c_new + yield;
-  Vec3 f;
-  hand_.Drive(model_.get(), data_, p_cmd_, q_cmd_, p_next, q_cmd_, cc.substeps, &f, nullptr);
-  p_cmd_ = p_next;
-  c_ = c_new;
+  double len;
+  const Vec3 f = MoveAlongEstimate(action, /*turn_hand=*/false, &len);
   commanded_travel_ += len;
   RecordStep(f, f.norm(), c_, axis_);
-
   // The skill's conditions (skills/ library): penalties F-t, F-u > delta-collision. PR-PR's goal
   // S = goal-s is the commanded travel along the true axis, within (1 - goal_fraction) of it,
   // judged at the end of the fixed-length episode; the terminal variants end at their reward:
@@ -120,26 +83,9 @@ StepResult PrPrEnv::Step(const double* action, double* obs) {
   const bool goal =
       pr_pr ? CheckSkill(f, axis_, t_axis_, u_axis_, travel, commanded_travel_,
                          (1 - cfg_.pr_pr.goal_fraction) * commanded_travel_)
-            : CheckSkill(f, axis_, t_axis_, u_axis_, travel, cfg_.pr_pr.goal_travel_m, cc.step_m);
-  StepResult r;
-  r.reward = -f.norm();
-  metrics_.episode_return += r.reward;
-  metrics_.final_dir_error_deg = AngleDeg(c_, axis_);
-  if (f.norm() > cc.safety_stop_n) {
-    r.terminated = true;
-    FirePenalty("safety stop |f| > " + std::to_string(static_cast<int>(cc.safety_stop_n)) + " N");
-  } else if (!pr_pr && goal) {
-    r.terminated = true;
-  } else if (t_ >= cc.max_steps) {
-    r.truncated = true;
-  }
-  if (r.terminated || r.truncated) {
-    if (!penalty_ && !goal) metrics_.failure = "travel " + std::to_string(travel) + " m < goal";
-    EndEpisode(goal);
-    r.success = metrics_.success;
-  }
-  Observe(f, obs);
-  return r;
+            : CheckSkill(f, axis_, t_axis_, u_axis_, travel, cfg_.pr_pr.goal_travel_m,
+                         cfg_.common.step_m);
+  return FinishStep(f, axis_, goal, /*terminate_on_goal=*/!pr_pr, obs);
 }
 
 }  // namespace sa::envs

@@ -11,10 +11,7 @@ constexpr double kGoalToleranceRad = 1.0 * M_PI / 180.0;
 }
 
 RvRvEnv::RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
-    : ContactEnv(cfg, base) {
-  action_.direction_only = cfg_.rv_rv.direction_only;
-  action_.dc_max = cfg_.rv_rv.dc_max;
-  action_.yield_max_m = cfg_.rv_rv.yield_max_m;
+    : DirectionEnv(cfg, base, {cfg.rv_rv.direction_only, cfg.rv_rv.dc_max, cfg.rv_rv.yield_max_m}) {
   const mjModel* m = model_.get();
   door_body_ = BodyId(m, "door");
   grasp_eq_ = EqId(m, "grasp");
@@ -22,12 +19,6 @@ RvRvEnv::RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& bas
   if (hinge < 0) throw InputError("model has no joint 'hinge'");
   hinge_qpos_ = m->jnt_qposadr[hinge];
   hinge_dof_ = m->jnt_dofadr[hinge];
-  spec_.obs_dim = 7;
-  spec_.obs_names = {"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"};
-  spec_.act_dim = action_.dim();
-  spec_.act_names = {"dc_x", "dc_y", "dc_z"};
-  if (!action_.direction_only)
-    spec_.act_names.insert(spec_.act_names.end(), {"yield_x", "yield_y", "yield_z"});
 }
 
 double RvRvEnv::OpeningDeg() const { return -data_->qpos[hinge_qpos_] * 180.0 / M_PI; }
@@ -76,25 +67,9 @@ void RvRvEnv::Reset(uint64_t episode_seed, double* obs) {
   Observe(Vec3::Zero(), obs);
 }
 
-void RvRvEnv::Observe(const Vec3& f, double* obs) const {
-  for (int i = 0; i < 3; ++i) obs[i] = c_[i];
-  obs[6] = std::min(ObserveForce(f, obs + 3), 100.0);
-}
-
 StepResult RvRvEnv::Step(const double* action, double* obs) {
-  const CommonConfig& cc = cfg_.common;
-  const double len = StepLength(t_);
-  Vec3 c_new, yield;
-  action_.Apply(action, c_, len, &c_new, &yield);
-  // The hand turns by the change of direction about the grasp centre (paper section 4.3).
-  const Quat q_next = (Quat::FromTwoVectors(c_, c_new) * q_cmd_).normalized();
-  const Vec3 p_next = p_cmd_ + len * c_new + yield;
-  Vec3 f;
-  hand_.Drive(model_.get(), data_, p_cmd_, q_cmd_, p_next, q_next, cc.substeps, &f, nullptr);
-  p_cmd_ = p_next;
-  q_cmd_ = q_next;
-  c_ = c_new;
-
+  double len;
+  const Vec3 f = MoveAlongEstimate(action, /*turn_hand=*/true, &len);
   Vec3 tangent, radial;
   DoorFrame(&tangent, &radial);
   RecordStep(f, f.norm(), c_, tangent);
@@ -106,24 +81,7 @@ StepResult RvRvEnv::Step(const double* action, double* obs) {
   const double opening_rad = OpeningDeg() * M_PI / 180.0;
   const bool goal =
       CheckSkill(f, tangent, radial, Vec3::UnitZ(), opening_rad, goal_rad, kGoalToleranceRad);
-  StepResult r;
-  r.reward = -f.norm();
-  metrics_.episode_return += r.reward;
-  metrics_.final_dir_error_deg = AngleDeg(c_, tangent);
-  if (f.norm() > cc.safety_stop_n) {
-    r.terminated = true;
-    FirePenalty("safety stop |f| > " + std::to_string(static_cast<int>(cc.safety_stop_n)) + " N");
-  } else if (goal) {
-    r.terminated = true;
-  } else if (t_ >= cc.max_steps) {
-    r.truncated = true;
-  }
-  if (r.terminated || r.truncated) {
-    EndEpisode(goal);
-    r.success = metrics_.success;
-  }
-  Observe(f, obs);
-  return r;
+  return FinishStep(f, tangent, goal, /*terminate_on_goal=*/true, obs);
 }
 
 }  // namespace sa::envs

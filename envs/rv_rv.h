@@ -5,11 +5,11 @@
 // Reward -|f|; the episode ends at the goal opening angle (success) or the time-out.
 #pragma once
 
-#include "envs/pr_pr.h"
+#include "envs/direction_env.h"
 
 namespace sa::envs {
 
-class RvRvEnv : public ContactEnv {
+class RvRvEnv : public DirectionEnv {
  public:
   RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
   void Reset(uint64_t episode_seed, double* obs) override;
@@ -19,16 +19,12 @@ class RvRvEnv : public ContactEnv {
   double OpeningDeg() const;
 
  private:
-  void Observe(const Vec3& f, double* obs) const;
   /// Unit tangent of the handle's circle in the opening direction, and the radial unit vector.
   void DoorFrame(Vec3* tangent, Vec3* radial) const;
 
-  DirectionAction action_;
   int door_body_, grasp_eq_, hinge_qpos_, hinge_dof_;
   double radius_ = 0.5;
   bool closing_ = false;  // RV-OR: the door starts open and the hand closes it
-  Vec3 c_, p_cmd_;
-  Quat q_cmd_;
 };
 
 }  // namespace sa::envs
