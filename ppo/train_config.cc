@@ -48,6 +48,10 @@ TrainConfig Parse(ConfigReader& r) {
   }
   if (c.hidden.empty()) pol.Fail("hidden", "at least one hidden layer is required");
   c.log_std_init = pol.Double("log_std_init", c.log_std_init, -10, 5);
+  c.log_std_schedule = pol.Choice("log_std_schedule", c.log_std_schedule, {"constant", "linear"});
+  c.log_std_final = pol.Double("log_std_final", c.log_std_init, -10, 5);
+  if (c.log_std_schedule == "linear" && c.log_std_final > c.log_std_init)
+    pol.Fail("log_std_final", "log_std_final must not exceed log_std_init (the cap only anneals down)");
   pol.Choice("activation", "tanh", {"tanh"});
 
   ConfigReader n = r.Child("normalize");
@@ -110,6 +114,8 @@ std::string TrainConfig::ToYaml() const {
   o << "]\n"
     << "  activation: tanh\n"
     << "  log_std_init: " << log_std_init << "\n"
+    << "  log_std_schedule: " << log_std_schedule << "\n"
+    << "  log_std_final: " << log_std_final << "\n"
     << "normalize:\n"
     << "  obs: " << b(norm_obs) << "\n"
     << "  reward: " << b(norm_reward) << "\n"

@@ -34,6 +34,11 @@ struct TrainConfig {
   // policy:
   std::vector<int> hidden = {64, 64};
   double log_std_init = 0.0;
+  // "linear": after every optimiser step the log-std is capped at a bound that moves linearly from
+  // log_std_init (step 0) to log_std_final (total_steps): exploration is annealed, while the
+  // learned log-std may still fall below the cap. "constant": no cap (SB3).
+  std::string log_std_schedule = "constant";
+  double log_std_final = 0.0;  // used with log_std_schedule: linear
 
   // normalize: (SB3 VecNormalize)
   bool norm_obs = true;

@@ -189,6 +189,10 @@ void Trainer::Update(IterationStats* st) {
   const double lr = cfg_.lr_schedule == "linear"
                         ? cfg_.learning_rate * std::max(0.0, progress_remaining)
                         : cfg_.learning_rate;
+  // The annealed exploration cap (policy.log_std_schedule: linear), by the same progress as lr.
+  const double log_std_cap =
+      cfg_.log_std_final +
+      (cfg_.log_std_init - cfg_.log_std_final) * std::clamp(progress_remaining, 0.0, 1.0);
   LossConfig lc;
   lc.clip_range = cfg_.clip_range;
   lc.ent_coef = cfg_.ent_coef;
@@ -225,6 +229,10 @@ void Trainer::Update(IterationStats* st) {
       }
       ClipGradNorm(grad_.data(), layout_.size, cfg_.max_grad_norm);
       adam_.Step(lr, grad_.data(), params_.data());
+      if (cfg_.log_std_schedule == "linear") {
+        for (int k = 0; k < spec().act_dim; ++k)
+          params_[layout_.log_std + k] = std::min(params_[layout_.log_std + k], log_std_cap);
+      }
     }
     ++n_updates_;
   }

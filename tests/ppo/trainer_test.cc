@@ -111,6 +111,55 @@ TEST(Trainer, ResumeIsBitIdentical) {
   EXPECT_EQ(StateBytes(full), StateBytes(second));
 }
 
+TEST(Trainer, LogStdScheduleCapsExploration) {
+  TrainConfig c = ToyConfig();
+  c.log_std_init = -0.5;
+  c.log_std_schedule = "linear";
+  c.log_std_final = -2.0;
+  const int64_t n = int64_t{c.n_steps} * c.n_envs;
+  c.total_steps = 10 * n;
+  Trainer t(c, Toy(), 1);
+  t.Start();
+  while (t.steps() < c.total_steps) {
+    const IterationStats st = t.Iterate();
+    // The cap of this update: from log_std_init at the first to near log_std_final at the last.
+    const double remaining = 1.0 - double(t.steps() - n) / double(c.total_steps);
+    const double cap = c.log_std_final + (c.log_std_init - c.log_std_final) * remaining;
+    EXPECT_LE(st.std, std::exp(cap) * (1 + 1e-12)) << "at step " << t.steps();
+  }
+  const CheckpointPolicy p = t.Policy();
+  for (int k = 0; k < p.log_std.size(); ++k) EXPECT_LE(p.log_std[k], -2.0 + 1.5 / 10 + 1e-12);
+
+  // Resume stays bit-identical with the schedule (the cap depends only on the step count).
+  Trainer full(c, Toy(), 2);
+  full.Start();
+  while (full.steps() < c.total_steps) full.Iterate();
+  Trainer first(c, Toy(), 2);
+  first.Start();
+  while (first.steps() < 4 * n) first.Iterate();
+  Trainer second(c, Toy(), 1);
+  second.Restore(CheckpointData::Parse(first.Save("last").Serialize(), "mem"));
+  while (second.steps() < c.total_steps) second.Iterate();
+  EXPECT_EQ(StateBytes(full), StateBytes(second));
+}
+
+TEST(TrainConfig, LogStdScheduleIsReadStrictly) {
+  const std::string head = "env: toy.yaml\npolicy:\n  log_std_init: -1\n";
+  TrainConfig c = ParseTrainConfig(head + "  log_std_schedule: linear\n  log_std_final: -3\n",
+                                   "t.yaml");
+  EXPECT_EQ(c.log_std_schedule, "linear");
+  EXPECT_EQ(c.log_std_final, -3);
+  EXPECT_NE(c.ToYaml().find("log_std_final: -3"), std::string::npos);
+  EXPECT_EQ(ParseTrainConfig(head, "t.yaml").log_std_final, -1);  // defaults to log_std_init
+  try {
+    ParseTrainConfig(head + "  log_std_schedule: linear\n  log_std_final: 0\n", "t.yaml");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("log_std_final"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseTrainConfig(head + "  log_std_schedule: cosine\n", "t.yaml"), InputError);
+}
+
 TEST(Run, ResumeThroughRunFolderMatchesOneRun) {
   TrainConfig c = ToyConfig();
   c.total_steps = 8 * 512;
