@@ -46,6 +46,18 @@ double ContactEnv::DrawErrorRad() {
   return deg * M_PI / 180.0;
 }
 
+Quat ContactEnv::TiltBody(int body, const Vec3& nominal, const Range& tilt_deg, Vec3* tilted) {
+  const double tilt = Uniform(tilt_deg) * M_PI / 180.0;
+  *tilted = TiltAbout(nominal, tilt, Uniform(0, 2 * M_PI));
+  const Quat q = Quat::FromTwoVectors(nominal, *tilted);
+  mjtNum* bq = model_->body_quat + 4 * body;
+  bq[0] = q.w();
+  bq[1] = q.x();
+  bq[2] = q.y();
+  bq[3] = q.z();
+  return q;
+}
+
 void ContactEnv::Settle() {
   const int n = static_cast<int>(std::lround(cfg_.common.settle_s / model_->opt.timestep));
   for (int i = 0; i < n; ++i) mj_step(model_.get(), data_);

@@ -36,6 +36,10 @@ class ContactEnv : public Env {
   double Uniform(const Range& r) { return Uniform(r.first, r.second); }
   /// The demonstration error angle of this episode, radians (uniform up to the maximum).
   double DrawErrorRad();
+  /// Scene-geometry randomisation: tilts the static `body` so that its `nominal` axis becomes
+  /// `*tilted`, by an angle drawn from `tilt_deg` about a random perpendicular axis; returns the
+  /// body's new orientation (written into the model copy).
+  Quat TiltBody(int body, const Vec3& nominal, const Range& tilt_deg, Vec3* tilted);
   /// Simulates `settle_s` with the target at rest so the first observation comes from motion.
   void Settle();
   /// Step length of control step t (0-based) with the start-up speed ramp.

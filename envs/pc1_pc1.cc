@@ -24,13 +24,7 @@ void Pc1Pc1Env::Reset(uint64_t episode_seed, double* obs) {
   const CommonConfig& cc = cfg_.common;
 
   // Surface pose: the true normal is +z tilted by a drawn angle.
-  const double tilt = Uniform(cfg_.pc1.surface_tilt_deg) * M_PI / 180.0;
-  n_true_ = TiltAbout(Vec3::UnitZ(), tilt, Uniform(0, 2 * M_PI));
-  const Quat q_surface = Quat::FromTwoVectors(Vec3::UnitZ(), n_true_);
-  m->body_quat[4 * surface_body_ + 0] = q_surface.w();
-  m->body_quat[4 * surface_body_ + 1] = q_surface.x();
-  m->body_quat[4 * surface_body_ + 2] = q_surface.y();
-  m->body_quat[4 * surface_body_ + 3] = q_surface.z();
+  const Quat q_surface = TiltBody(surface_body_, Vec3::UnitZ(), cfg_.pc1.surface_tilt_deg, &n_true_);
 
   const double k = Uniform(cc.contact_stiffness_n_per_m);
   const double mu = Uniform(cc.friction);

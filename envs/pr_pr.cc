@@ -27,15 +27,9 @@ void PrPrEnv::Reset(uint64_t episode_seed, double* obs) {
   const CommonConfig& cc = cfg_.common;
 
   // Channel pose: the true axis is +x tilted by a drawn angle (scene-geometry randomisation).
-  const double tilt = Uniform(cfg_.pr_pr.axis_tilt_deg) * M_PI / 180.0;
-  axis_ = TiltAbout(Vec3::UnitX(), tilt, Uniform(0, 2 * M_PI));
-  const Quat q_channel = Quat::FromTwoVectors(Vec3::UnitX(), axis_);
+  const Quat q_channel = TiltBody(channel_body_, Vec3::UnitX(), cfg_.pr_pr.axis_tilt_deg, &axis_);
   t_axis_ = q_channel * Vec3::UnitY();
   u_axis_ = q_channel * Vec3::UnitZ();
-  m->body_quat[4 * channel_body_ + 0] = q_channel.w();
-  m->body_quat[4 * channel_body_ + 1] = q_channel.x();
-  m->body_quat[4 * channel_body_ + 2] = q_channel.y();
-  m->body_quat[4 * channel_body_ + 3] = q_channel.z();
 
   // Clearance: inner wall faces at +-(peg radius + clearance).
   const double offset = kPegRadius + Uniform(cfg_.pr_pr.clearance_m) + kWallHalfThickness;
