@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pr_pr.yaml
 n_envs: 8
-total_steps: 800000
+total_steps: 600000     # 64-116 s on 1 thread (docs/training.md)
 seed: 1
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
@@ -10,7 +10,7 @@ ppo:
   n_epochs: 10
   learning_rate: 3.0e-4
   lr_schedule: linear     # annealed to 0 at total_steps
-  gamma: 0.99
+  gamma: 0.9              # SB3 0.99; 0.9 cuts the return variance of a per-step force cost (docs/training.md)
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
@@ -22,7 +22,7 @@ ppo:
 policy:
   hidden: [64, 64]
   activation: tanh
-  log_std_init: -1.0      # std 0.37 (SB3 default 0 explores too wildly here: 1.0 of a unit action)
+  log_std_init: -2.0      # std 0.14 (SB3 default 0 explores too wildly here: 1.0 of a unit action)
 normalize:
   obs: true
   reward: true
