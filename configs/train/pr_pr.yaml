@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pr_pr.yaml
 n_envs: 8
-total_steps: 600000     # 64-116 s on 1 thread (docs/training.md)
+total_steps: 600000     # 100-151 s on 1 thread on the loaded box (docs/training.md)
 seed: 1
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
@@ -11,7 +11,7 @@ ppo:
   learning_rate: 3.0e-4
   lr_schedule: linear     # annealed to 0 at total_steps
   gamma: 0.9              # SB3 0.99; 0.9 cuts the return variance of a per-step force cost (docs/training.md)
-  gae_lambda: 0.95
+  gae_lambda: 0.98        # SB3 0.95 (with 64-64: 1.02/1.22/1.09x classical for seeds 1/2/3)
   clip_range: 0.2
   ent_coef: 0.0
   vf_coef: 0.5
@@ -20,7 +20,7 @@ ppo:
   normalize_advantage: true
   grad_shards: 2          # fixed: results do not depend on --threads
 policy:
-  hidden: [64, 64]
+  hidden: [128, 128]      # 64-64 with lambda 0.98: seed 2 1.12x (docs/training.md)
   activation: tanh
   log_std_init: -2.0      # std 0.14 (SB3 default 0 explores too wildly here: 1.0 of a unit action)
 normalize:
