@@ -31,14 +31,15 @@ Vec3 EstimatedForce(const double* fhat, double f_desc, double f_step) {
 /// Admittance on the PR-PR / RV-RV observation [c, fhat, f_desc].
 class Admittance : public Controller {
  public:
-  Admittance(const EnvConfig& cfg, bool use_yield, bool env_direction_only)
+  /// `use_yield` false: the direction-only law (no lateral yield even if the env accepts one).
+  Admittance(const EnvConfig& cfg, bool use_yield)
       : k_dir_(cfg.classical.direction_gain),
-        k_lat_(use_yield ? cfg.classical.lateral_gain_m_per_n : 0.0),
+        k_lat_(use_yield && !cfg.direction.direction_only ? cfg.classical.lateral_gain_m_per_n : 0.0),
         dead_band_(cfg.classical.dead_band_n),
         f_step_(cfg.common.f_step_n),
-        env_direction_only_(env_direction_only),
-        dc_max_(cfg.common.skill == "PR-PR" ? cfg.pr_pr.dc_max : cfg.rv_rv.dc_max),
-        yield_max_(cfg.common.skill == "PR-PR" ? cfg.pr_pr.yield_max_m : cfg.rv_rv.yield_max_m) {}
+        env_direction_only_(cfg.direction.direction_only),
+        dc_max_(cfg.direction.dc_max),
+        yield_max_(cfg.direction.yield_max_m) {}
   std::string name() const override { return k_lat_ > 0 ? "classical" : "direction-only"; }
   void Act(const double* obs, double* action) override {
     const Vec3 c(obs[0], obs[1], obs[2]);
@@ -94,15 +95,13 @@ class ForcePi : public Controller {
 std::unique_ptr<Controller> MakeBaseline(const std::string& name, const EnvConfig& cfg) {
   const std::string& skill = cfg.common.skill;
   const bool pc1 = skill == "PC1-PC1";
-  const bool env_dir_only =
-      skill == "PR-PR" ? cfg.pr_pr.direction_only : (skill == "RV-RV" && cfg.rv_rv.direction_only);
-  const int act_dim = pc1 ? 1 : (env_dir_only ? 3 : 6);
+  const int act_dim = pc1 ? 1 : (cfg.direction.direction_only ? 3 : 6);
   if (name == "open-loop") return std::make_unique<OpenLoop>(act_dim);
   if (name == "classical") {
     if (pc1) return std::make_unique<ForcePi>(cfg);
-    return std::make_unique<Admittance>(cfg, !env_dir_only, env_dir_only);
+    return std::make_unique<Admittance>(cfg, /*use_yield=*/true);
   }
-  if (name == "direction-only" && !pc1) return std::make_unique<Admittance>(cfg, false, env_dir_only);
+  if (name == "direction-only" && !pc1) return std::make_unique<Admittance>(cfg, /*use_yield=*/false);
   throw InputError("unknown controller '" + name + "' for " + skill +
                    (pc1 ? " (choose open-loop or classical)"
                         : " (choose open-loop, classical or direction-only)"));

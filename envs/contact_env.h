@@ -23,9 +23,6 @@ class ContactEnv : public Env {
 
   const EnvSpec& spec() const override { return spec_; }
   EpisodeMetrics Metrics() const override { return metrics_; }
-  const mjModel* model() const { return model_.get(); }
-  mjData* data() const { return data_; }
-  const EnvConfig& config() const { return cfg_; }
   /// Benchmarks: accumulate the time spent inside mj_step into *ns (nullptr: off).
   void set_physics_timer(int64_t* ns) { hand_.set_physics_timer(ns); }
 

@@ -19,9 +19,8 @@ void DirectionAction::Apply(const double* a, const Vec3& c, double max_norm_m, V
   *yield_m = y;
 }
 
-DirectionEnv::DirectionEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base,
-                           const DirectionAction& action)
-    : ContactEnv(cfg, base), action_(action) {
+DirectionEnv::DirectionEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
+    : ContactEnv(cfg, base), action_{cfg.direction} {
   spec_.obs_dim = 7;
   spec_.obs_names = {"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"};
   spec_.act_dim = action_.dim();

@@ -10,10 +10,7 @@
 namespace sa::envs {
 
 /// Decodes a normalised action into the new direction and the lateral yield displacement.
-struct DirectionAction {
-  bool direction_only = false;
-  double dc_max = 0.05;
-  double yield_max_m = 0.005;
+struct DirectionAction : DirectionConfig {
   int dim() const { return direction_only ? 3 : 6; }
   /// c_new = normalize(c + dc); yield_m orthogonal to c_new, norm clamped to max_norm_m.
   void Apply(const double* a, const Vec3& c, double max_norm_m, Vec3* c_new, Vec3* yield_m) const;
@@ -21,8 +18,7 @@ struct DirectionAction {
 
 class DirectionEnv : public ContactEnv {
  protected:
-  DirectionEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base,
-               const DirectionAction& action);
+  DirectionEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
 
   /// Moves one control step along the corrected estimate; with `turn_hand` the hand's
   /// orientation turns by the change of direction about the grasp centre (RV-RV). Returns the

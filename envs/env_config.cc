@@ -78,15 +78,13 @@ EnvConfig ParseConfig(ConfigReader r) {
   ConfigReader cl = r.Child("classical");
   const std::string& skill = c.common.skill;
   if (skill == "PR-PR" || skill == "RV-RV") {
-    const std::string mode =
-        act.Choice("mode", "direction_and_yield", {"direction_and_yield", "direction_only"});
-    const double dc_max = act.Double("dc_max", 0.05, 1e-6, 1);
-    const double yield_max = act.Double("yield_max_m", 0.005, 0, 0.05);
+    DirectionConfig& d = c.direction;
+    d.direction_only = act.Choice("mode", "direction_and_yield",
+                                  {"direction_and_yield", "direction_only"}) == "direction_only";
+    d.dc_max = act.Double("dc_max", d.dc_max, 1e-6, 1);
+    d.yield_max_m = act.Double("yield_max_m", d.yield_max_m, 0, 0.05);
     if (skill == "PR-PR") {
       auto& p = c.pr_pr;
-      p.direction_only = mode == "direction_only";
-      p.dc_max = dc_max;
-      p.yield_max_m = yield_max;
       p.axis_tilt_deg = ReadRange(rnd, "axis_tilt_deg", p.axis_tilt_deg, 0, 45);
       p.clearance_m = ReadRange(rnd, "clearance_m", p.clearance_m, 0, 0.005);
       p.goal_fraction = th.Double("goal_fraction", p.goal_fraction, 0, 1);
@@ -95,9 +93,6 @@ EnvConfig ParseConfig(ConfigReader r) {
       p.goal_travel_m = th.Double("goal_travel_m", p.goal_travel_m, 0, 1);
     } else {
       auto& p = c.rv_rv;
-      p.direction_only = mode == "direction_only";
-      p.dc_max = dc_max;
-      p.yield_max_m = yield_max;
       p.radius_m = ReadRange(rnd, "radius_m", p.radius_m, 0.1, 1.5);
       p.hinge_damping_nms = ReadRange(rnd, "hinge_damping_nms", p.hinge_damping_nms, 0, 100);
       p.goal_angle_deg = th.Double("goal_angle_deg", p.goal_angle_deg, 1, 120);
@@ -200,12 +195,11 @@ std::string EnvConfigToYaml(const EnvConfig& c) {
   if (m.skill == "PC1-PC1") {
     e << YAML::Key << "dn_max_m" << YAML::Value << c.pc1.dn_max_m;
   } else {
-    const bool dir_only = m.skill == "PR-PR" ? c.pr_pr.direction_only : c.rv_rv.direction_only;
-    e << YAML::Key << "mode" << YAML::Value << (dir_only ? "direction_only" : "direction_and_yield");
-    e << YAML::Key << "dc_max" << YAML::Value
-      << (m.skill == "PR-PR" ? c.pr_pr.dc_max : c.rv_rv.dc_max);
-    e << YAML::Key << "yield_max_m" << YAML::Value
-      << (m.skill == "PR-PR" ? c.pr_pr.yield_max_m : c.rv_rv.yield_max_m);
+    const DirectionConfig& d = c.direction;
+    e << YAML::Key << "mode" << YAML::Value
+      << (d.direction_only ? "direction_only" : "direction_and_yield");
+    e << YAML::Key << "dc_max" << YAML::Value << d.dc_max;
+    e << YAML::Key << "yield_max_m" << YAML::Value << d.yield_max_m;
   }
   e << YAML::EndMap;
   e << YAML::Key << "classical" << YAML::Value << YAML::BeginMap;

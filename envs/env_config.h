@@ -50,10 +50,14 @@ struct CommonConfig {
   double safety_stop_n = 400;  // episode aborted (failure) above this |f|: protects the physics
 };
 
-struct PrPrConfig {
+/// The direction-correcting action of PR-PR and RV-RV (envs/direction_env.h).
+struct DirectionConfig {
   bool direction_only = false;  // action: direction_only (paper's exact action) or direction_and_yield
   double dc_max = 0.05;         // |dc| per component at action 1
   double yield_max_m = 0.005;   // lateral yield per component at action 1 (norm clamped to step_m)
+};
+
+struct PrPrConfig {
   Range axis_tilt_deg{0, 10};   // channel pose: true axis tilted from +x
   Range clearance_m{0, 0.001};  // radial clearance between peg and channel
   Range stop_travel_m{-1, -1};  // end stop this far ahead (PR-OP: the closed drawer); < 0: none
@@ -62,9 +66,6 @@ struct PrPrConfig {
 };
 
 struct RvRvConfig {
-  bool direction_only = false;
-  double dc_max = 0.05;
-  double yield_max_m = 0.005;
   Range radius_m{0.4, 0.6};           // hinge to handle
   Range hinge_damping_nms{0.5, 2.0};  // N m s/rad
   double goal_angle_deg = 60;
@@ -92,6 +93,7 @@ struct ClassicalConfig {
 struct EnvConfig {
   std::string file;
   CommonConfig common;
+  DirectionConfig direction;  // PR-PR and RV-RV
   PrPrConfig pr_pr;
   RvRvConfig rv_rv;
   Pc1Pc1Config pc1;

@@ -11,7 +11,7 @@ constexpr double kWallHalfThickness = 0.005;
 }  // namespace
 
 PrPrEnv::PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
-    : DirectionEnv(cfg, base, {cfg.pr_pr.direction_only, cfg.pr_pr.dc_max, cfg.pr_pr.yield_max_m}) {
+    : DirectionEnv(cfg, base) {
   const mjModel* m = model_.get();
   channel_body_ = BodyId(m, "channel");
   const char* walls[4] = {"wall_py", "wall_ny", "wall_pz", "wall_nz"};

@@ -11,7 +11,7 @@ constexpr double kGoalToleranceRad = 1.0 * M_PI / 180.0;
 }
 
 RvRvEnv::RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
-    : DirectionEnv(cfg, base, {cfg.rv_rv.direction_only, cfg.rv_rv.dc_max, cfg.rv_rv.yield_max_m}) {
+    : DirectionEnv(cfg, base) {
   const mjModel* m = model_.get();
   door_body_ = BodyId(m, "door");
   grasp_eq_ = EqId(m, "grasp");

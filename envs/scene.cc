@@ -131,10 +131,6 @@ void Hand::Drive(const mjModel* m, mjData* d, const Vec3& p0, const Quat& q0, co
 
 Vec3 Hand::ToolPos(const mjData* d) const { return Eigen::Map<const Vec3>(d->xpos + 3 * tool_body_); }
 
-Quat Hand::HandQuat(const mjData* d) const {
-  const mjtNum* q = d->xquat + 4 * hand_body_;
-  return Quat(q[0], q[1], q[2], q[3]);
-}
 
 void Perpendiculars(const Vec3& s, Vec3* t, Vec3* u) {
   Vec3 ref = std::fabs(s.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();

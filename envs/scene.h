@@ -52,7 +52,6 @@ class Hand {
              const Quat& q1, int substeps, Vec3* f_world, Vec3* tau_world) const;
   /// Current position of the tool body's origin (the grasp centre) in the world frame.
   Vec3 ToolPos(const mjData* d) const;
-  Quat HandQuat(const mjData* d) const;
   /// When set, Drive adds the wall time spent inside mj_step (ns) to *ns (benchmarks).
   void set_physics_timer(int64_t* ns) { physics_ns_ = ns; }
   int hand_body() const { return hand_body_; }
