@@ -17,7 +17,7 @@ mkdir -p "$out"
 seeds=${SEEDS:-"1 2 3"}
 episodes=${EPISODES:-500}
 table=$out/table.tsv
-printf "skill\tvariant\tseed\ttrain_s\tsteps_per_s\tsuccess\tmean_abs_force_n\tforce_rmse_n\tdetach\tpenalty\tclassical_mean_abs_force_n\tclassical_force_rmse_n\n" > "$table"
+printf "skill\tvariant\tseed\ttrain_s\tsteps_per_s\tsuccess\tmean_abs_force_n\tforce_rmse_n\tdetach\tpenalty\tclassical\tratio\tbar\n" > "$table"
 
 run() {  # skill variant train_config env_config
   local skill=$1 variant=$2 cfg=$3 env=$4
@@ -35,27 +35,24 @@ import json, sys
 skill, variant, seed, tr, ev, cl = sys.argv[1:]
 t, e, c = (json.load(open(p)) for p in (tr, ev, cl))
 g = lambda d, k: d.get(k) if d.get(k) is not None else float("nan")
+# Issue 3's bar: success >= 0.98 and the policy's force figure within 1.1x the classical
+# controller's on the same episodes (PC1-PC1: rmse, detach and overforce <= 0.01).
+key = "force_rmse_n" if skill == "PC1-PC1" else "mean_abs_force_n"
+ratio = g(e, key) / g(c, key)
+ok = g(e, "success_rate") >= 0.98 and ratio <= 1.1
+if skill == "PC1-PC1":
+    ok = ok and g(e, "detach_rate") <= 0.01 and g(e, "penalty_rate") <= 0.01
+bar = ("met" if ok else "MISSED") if variant == "default" else "-"
 print("\t".join(str(x) for x in [skill, variant, seed, round(t["wall_s"], 1), round(t["steps_per_s"]),
-      g(e, "success_rate"), g(e, "mean_abs_force_n"), g(e, "force_rmse_n"), g(e, "detach_rate"),
-      g(e, "penalty_rate"), g(c, "mean_abs_force_n"), g(c, "force_rmse_n")]))
+      g(e, "success_rate"), round(g(e, "mean_abs_force_n"), 3), round(g(e, "force_rmse_n"), 3),
+      g(e, "detach_rate"), g(e, "penalty_rate"), round(g(c, key), 3), "%.3fx" % ratio, bar]))
 PY
   done
-}
-
-direction_only_config() {  # writes a train config whose env uses action: direction_only
-  local name=$1
-  local env=$out/${name}_direction_only_env.yaml
-  sed 's/^  mode: .*/  mode: direction_only/' "configs/envs/$name.yaml" |
-    sed "s#^model: ../../#model: $PWD/#" > "$env"
-  sed "s#^env: .*#env: $PWD/$env#" "configs/train/$name.yaml" > "$out/${name}_direction_only.yaml"
 }
 
 run PR-PR default configs/train/pr_pr.yaml configs/envs/pr_pr.yaml
 run RV-RV default configs/train/rv_rv.yaml configs/envs/rv_rv.yaml
 run PC1-PC1 default configs/train/pc1_pc1.yaml configs/envs/pc1_pc1.yaml
-for name in pr_pr rv_rv; do
-  direction_only_config $name
-  skill=$(echo $name | tr a-z A-Z | tr _ -)
-  run "$skill" direction_only "$out/${name}_direction_only.yaml" "$out/${name}_direction_only_env.yaml"
-done
+run PR-PR direction_only configs/train/pr_pr_direction_only.yaml configs/envs/pr_pr_direction_only.yaml
+run RV-RV direction_only configs/train/rv_rv_direction_only.yaml configs/envs/rv_rv_direction_only.yaml
 column -t -s $'\t' "$table"

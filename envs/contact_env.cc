@@ -20,6 +20,53 @@ ContactEnv::ContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel
 
 ContactEnv::~ContactEnv() { mj_deleteData(data_); }
 
+void ContactEnv::DeclareSpaces(std::vector<std::string> obs_names,
+                               std::vector<std::string> act_names) {
+  scene_obs_dim_ = static_cast<int>(obs_names.size());
+  const int k = cfg_.common.history_steps;
+  std::vector<std::string> names = obs_names;
+  for (int h = 1; h <= k; ++h) {
+    const std::string prefix = "prev" + std::to_string(h) + "_";
+    for (const std::string& n : obs_names) names.push_back(prefix + n);
+    for (const std::string& n : act_names) names.push_back(prefix + n);
+  }
+  spec_.obs_dim = static_cast<int>(names.size());
+  spec_.obs_names = std::move(names);
+  spec_.act_dim = static_cast<int>(act_names.size());
+  spec_.act_names = std::move(act_names);
+  history_.assign(static_cast<size_t>(k) * (scene_obs_dim_ + spec_.act_dim), 0.0);
+  last_scene_obs_.assign(scene_obs_dim_, 0.0);
+}
+
+void ContactEnv::Reset(uint64_t episode_seed, double* obs) {
+  ResetScene(episode_seed, obs);
+  // Before the first step the history holds the first observation with zero actions (at rest).
+  const int entry = scene_obs_dim_ + spec_.act_dim;
+  for (size_t e = 0; e < history_.size(); e += entry) {
+    std::copy(obs, obs + scene_obs_dim_, history_.begin() + e);
+    std::fill_n(history_.begin() + e + scene_obs_dim_, spec_.act_dim, 0.0);
+  }
+  std::copy(obs, obs + scene_obs_dim_, last_scene_obs_.begin());
+  AppendHistory(obs);
+}
+
+StepResult ContactEnv::Step(const double* action, double* obs) {
+  const StepResult r = StepScene(action, obs);
+  if (history_.empty()) return r;
+  const int entry = scene_obs_dim_ + spec_.act_dim;
+  std::copy_backward(history_.begin(), history_.end() - entry, history_.end());
+  std::copy(last_scene_obs_.begin(), last_scene_obs_.end(), history_.begin());
+  for (int i = 0; i < spec_.act_dim; ++i)
+    history_[scene_obs_dim_ + i] = std::clamp(action[i], -1.0, 1.0);
+  std::copy(obs, obs + scene_obs_dim_, last_scene_obs_.begin());
+  AppendHistory(obs);
+  return r;
+}
+
+void ContactEnv::AppendHistory(double* obs) const {
+  std::copy(history_.begin(), history_.end(), obs + scene_obs_dim_);
+}
+
 void ContactEnv::BeginEpisode(uint64_t seed) {
   rng_.seed(seed);
   mj_resetData(model_.get(), data_);

@@ -6,6 +6,8 @@
 
 #include <memory>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "envs/env.h"
 #include "envs/env_config.h"
@@ -22,11 +24,20 @@ class ContactEnv : public Env {
   ContactEnv& operator=(const ContactEnv&) = delete;
 
   const EnvSpec& spec() const override { return spec_; }
+  /// The scene's Reset/Step followed by the observation history (observation.history_steps).
+  void Reset(uint64_t episode_seed, double* obs) final;
+  StepResult Step(const double* action, double* obs) final;
   EpisodeMetrics Metrics() const override { return metrics_; }
   /// Benchmarks: accumulate the time spent inside mj_step into *ns (nullptr: off).
   void set_physics_timer(int64_t* ns) { hand_.set_physics_timer(ns); }
 
  protected:
+  /// The scene's own episode start and control step: they write the scene observation, the
+  /// first components of obs (the paper's observation).
+  virtual void ResetScene(uint64_t episode_seed, double* obs) = 0;
+  virtual StepResult StepScene(const double* action, double* obs) = 0;
+  /// Sets the spec from the scene's observation and action names, adding the history's names.
+  void DeclareSpaces(std::vector<std::string> obs_names, std::vector<std::string> act_names);
   /// Resets physics, metrics and the RNG for an episode drawn from `seed`.
   void BeginEpisode(uint64_t seed);
   double Uniform(double lo, double hi);
@@ -70,6 +81,13 @@ class ContactEnv : public Env {
   int t_ = 0;
   double sum_abs_force_ = 0;
   bool penalty_ = false;
+
+ private:
+  void AppendHistory(double* obs) const;
+
+  int scene_obs_dim_ = 0;
+  std::vector<double> history_;         // history_steps x (scene obs, clipped action), newest first
+  std::vector<double> last_scene_obs_;  // o_t, the newest history entry's observation next step
 };
 
 /// Builds the env for the config's skill.

@@ -21,12 +21,9 @@ void DirectionAction::Apply(const double* a, const Vec3& c, double max_norm_m, V
 
 DirectionEnv::DirectionEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
     : ContactEnv(cfg, base), action_{cfg.direction} {
-  spec_.obs_dim = 7;
-  spec_.obs_names = {"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"};
-  spec_.act_dim = action_.dim();
-  spec_.act_names = {"dc_x", "dc_y", "dc_z"};
-  if (!action_.direction_only)
-    spec_.act_names.insert(spec_.act_names.end(), {"yield_x", "yield_y", "yield_z"});
+  std::vector<std::string> act = {"dc_x", "dc_y", "dc_z"};
+  if (!action_.direction_only) act.insert(act.end(), {"yield_x", "yield_y", "yield_z"});
+  DeclareSpaces({"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"}, std::move(act));
 }
 
 Vec3 DirectionEnv::MoveAlongEstimate(const double* action, bool turn_hand, double* step_len) {

@@ -11,7 +11,6 @@ namespace sa::envs {
 
 /// Decodes a normalised action into the new direction and the lateral yield displacement.
 struct DirectionAction : DirectionConfig {
-  int dim() const { return direction_only ? 3 : 6; }
   /// c_new = normalize(c + dc); yield_m orthogonal to c_new, norm clamped to max_norm_m.
   void Apply(const double* a, const Vec3& c, double max_norm_m, Vec3* c_new, Vec3* yield_m) const;
 };

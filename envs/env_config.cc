@@ -52,6 +52,7 @@ void ReadCommon(ConfigReader& r, CommonConfig& c) {
   ConfigReader obs = r.Child("observation");
   c.noise_floor_n = obs.Double("noise_floor_n", c.noise_floor_n, 0, 100);
   c.f_step_n = obs.PositiveDouble("f_step_n", c.f_step_n);
+  c.history_steps = static_cast<int>(obs.Int("history_steps", c.history_steps, 0, 8));
 
   ConfigReader th = r.Child("thresholds");
   c.delta_zero_n = th.Double("delta_zero_n", c.delta_zero_n, 0, kInf);
@@ -108,6 +109,8 @@ EnvConfig ParseConfig(ConfigReader r) {
     p.dn_max_m = act.Double("dn_max_m", p.dn_max_m, 1e-6, 0.05);
     p.target_force_n = th.PositiveDouble("target_force_n", p.target_force_n);
     p.f_max = static_cast<int>(th.Int("f_max", p.f_max, 1, 10000));
+    p.reward_force_error =
+        th.Choice("reward_force_error", p.reward_force_error, {"normal", "vector"});
     p.surface_tilt_deg = ReadRange(rnd, "surface_tilt_deg", p.surface_tilt_deg, 0, 45);
     p.initial_force_n = ReadRange(rnd, "initial_force_n", p.initial_force_n, 0, 1000);
     c.classical.kp_m_per_n = cl.Double("kp_m_per_n", c.classical.kp_m_per_n, 0, 0.01);
@@ -162,7 +165,7 @@ std::string EnvConfigToYaml(const EnvConfig& c) {
   e << YAML::EndMap;
   e << YAML::Key << "observation" << YAML::Value << YAML::BeginMap << YAML::Key << "noise_floor_n"
     << YAML::Value << m.noise_floor_n << YAML::Key << "f_step_n" << YAML::Value << m.f_step_n
-    << YAML::EndMap;
+    << YAML::Key << "history_steps" << YAML::Value << m.history_steps << YAML::EndMap;
   e << YAML::Key << "randomisation" << YAML::Value << YAML::BeginMap << YAML::Key
     << "max_error_deg" << YAML::Value << m.max_error_deg;
   if (m.skill == "PR-PR") {
@@ -189,7 +192,8 @@ std::string EnvConfigToYaml(const EnvConfig& c) {
   if (m.skill == "RV-RV") e << YAML::Key << "goal_angle_deg" << YAML::Value << c.rv_rv.goal_angle_deg;
   if (m.skill == "PC1-PC1")
     e << YAML::Key << "target_force_n" << YAML::Value << c.pc1.target_force_n << YAML::Key
-      << "f_max" << YAML::Value << c.pc1.f_max;
+      << "f_max" << YAML::Value << c.pc1.f_max << YAML::Key << "reward_force_error"
+      << YAML::Value << c.pc1.reward_force_error;
   e << YAML::EndMap;
   e << YAML::Key << "action" << YAML::Value << YAML::BeginMap;
   if (m.skill == "PC1-PC1") {

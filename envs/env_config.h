@@ -36,6 +36,10 @@ struct CommonConfig {
   // Observation (paper section 4.2): unit force, zero below the noise floor; floor(|f|/f_step).
   double noise_floor_n = 0.5;
   double f_step_n = 1.0;
+  // Frame stacking (SB3's VecFrameStack, with the action): the observation appends the previous
+  // history_steps (observation, applied action) pairs, newest first, so a memoryless policy can
+  // form rates and sums (a PI law in velocity form needs one step). 0: the paper's observation.
+  int history_steps = 0;
   // Demonstration error: the observed direction is the true one tilted by an angle drawn
   // uniformly in [0, max_error_deg] about a random perpendicular axis.
   double max_error_deg = 15;
@@ -76,6 +80,10 @@ struct Pc1Pc1Config {
   double target_force_n = 10;   // f_c
   double dn_max_m = 0.003;      // displacement along the observed normal at action 1
   int f_max = 15;               // overforce when floor(|df|/f_step) > f_max (paper's f_max)
+  // The force error the reward and the f_max test measure. "normal": df's component along the
+  // observed normal, the force d_n regulates. "vector": the paper's |df|, which also counts the
+  // sliding friction along the wipe (mu f_c), so its optimum lies at f_c / (1 + mu^2), below f_c.
+  std::string reward_force_error = "normal";
   Range surface_tilt_deg{0, 10};
   Range initial_force_n{1, 4};  // pre-state PC1: already in contact
 };

@@ -11,14 +11,11 @@ Pc1Pc1Env::Pc1Pc1Env(const EnvConfig& cfg, const std::shared_ptr<const mjModel>&
   surface_body_ = BodyId(m, "surface");
   board_geom_ = GeomId(m, "board");
   pad_geom_ = GeomId(m, "pad");
-  spec_.obs_dim = 10;
-  spec_.obs_names = {"n_x", "n_y", "n_z", "d_x", "d_y", "d_z", "dfhat_x", "dfhat_y", "dfhat_z",
-                     "f_desk"};
-  spec_.act_dim = 1;
-  spec_.act_names = {"d_n"};
+  DeclareSpaces({"n_x", "n_y", "n_z", "d_x", "d_y", "d_z", "dfhat_x", "dfhat_y", "dfhat_z", "f_desk"},
+                {"d_n"});
 }
 
-void Pc1Pc1Env::Reset(uint64_t episode_seed, double* obs) {
+void Pc1Pc1Env::ResetScene(uint64_t episode_seed, double* obs) {
   BeginEpisode(episode_seed);
   mjModel* m = model_.get();
   const CommonConfig& cc = cfg_.common;
@@ -56,6 +53,12 @@ double Pc1Pc1Env::ForceErrorSteps(const Vec3& f) const {
   return std::floor(df.norm() / cfg_.common.f_step_n);
 }
 
+double Pc1Pc1Env::RewardForceErrorSteps(const Vec3& f) const {
+  if (cfg_.pc1.reward_force_error == "vector") return ForceErrorSteps(f);
+  const double e = f.dot(n_obs_) - cfg_.pc1.target_force_n;
+  return std::floor(std::fabs(e) / cfg_.common.f_step_n);
+}
+
 void Pc1Pc1Env::Observe(const Vec3& f, double* obs) const {
   for (int i = 0; i < 3; ++i) {
     obs[i] = n_obs_[i];
@@ -66,7 +69,7 @@ void Pc1Pc1Env::Observe(const Vec3& f, double* obs) const {
   obs[9] = std::min(ForceErrorSteps(f), static_cast<double>(cfg_.pc1.f_max + 1));
 }
 
-StepResult Pc1Pc1Env::Step(const double* action, double* obs) {
+StepResult Pc1Pc1Env::StepScene(const double* action, double* obs) {
   const CommonConfig& cc = cfg_.common;
   const Pc1Pc1Config& pc = cfg_.pc1;
   const double dn = std::clamp(action[0], -1.0, 1.0) * pc.dn_max_m;
@@ -85,7 +88,7 @@ StepResult Pc1Pc1Env::Step(const double* action, double* obs) {
   // steps) is done. The paper's RL reward adds f_desk > f_max as the collision test.
   travel_ += StepLength(t_ - 1);
   const bool goal = CheckSkill(f, d_, n_obs_.cross(d_), n_obs_, travel_, planned_travel_, 1e-9);
-  const double f_desk = ForceErrorSteps(f);
+  const double f_desk = RewardForceErrorSteps(f);
   const bool detached = f.dot(n_obs_) < cc.delta_zero_n;
   if (f_desk > pc.f_max) FirePenalty("f_desk > f_max (F-u > delta-collision)");
   StepResult r;

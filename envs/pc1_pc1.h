@@ -13,12 +13,16 @@ namespace sa::envs {
 class Pc1Pc1Env : public ContactEnv {
  public:
   Pc1Pc1Env(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
-  void Reset(uint64_t episode_seed, double* obs) override;
-  StepResult Step(const double* action, double* obs) override;
 
  private:
+  void ResetScene(uint64_t episode_seed, double* obs) override;
+  StepResult StepScene(const double* action, double* obs) override;
+
   void Observe(const Vec3& f, double* obs) const;
+  /// floor(|df| / f_step), df = f - f_c n (the observation's f_desk).
   double ForceErrorSteps(const Vec3& f) const;
+  /// The reward's f_desk: as above, or of df's normal component (reward_force_error).
+  double RewardForceErrorSteps(const Vec3& f) const;
 
   int surface_body_, board_geom_, pad_geom_;
   Vec3 n_true_, n_obs_, d_;

@@ -21,7 +21,7 @@ PrPrEnv::PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& bas
   pegs_[1] = GeomId(m, "peg_front");
 }
 
-void PrPrEnv::Reset(uint64_t episode_seed, double* obs) {
+void PrPrEnv::ResetScene(uint64_t episode_seed, double* obs) {
   BeginEpisode(episode_seed);
   mjModel* m = model_.get();
   const CommonConfig& cc = cfg_.common;
@@ -63,7 +63,7 @@ void PrPrEnv::Reset(uint64_t episode_seed, double* obs) {
   Observe(Vec3::Zero(), obs);
 }
 
-StepResult PrPrEnv::Step(const double* action, double* obs) {
+StepResult PrPrEnv::StepScene(const double* action, double* obs) {
   double len;
   const Vec3 f = MoveAlongEstimate(action, /*turn_hand=*/false, &len);
   commanded_travel_ += len;

@@ -10,10 +10,11 @@ namespace sa::envs {
 class PrPrEnv : public DirectionEnv {
  public:
   PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
-  void Reset(uint64_t episode_seed, double* obs) override;
-  StepResult Step(const double* action, double* obs) override;
 
  private:
+  void ResetScene(uint64_t episode_seed, double* obs) override;
+  StepResult StepScene(const double* action, double* obs) override;
+
   int channel_body_;
   int walls_[4];
   int stop_;

@@ -33,7 +33,7 @@ void RvRvEnv::DoorFrame(Vec3* tangent, Vec3* radial) const {
   if (closing_) *tangent = -*tangent;
 }
 
-void RvRvEnv::Reset(uint64_t episode_seed, double* obs) {
+void RvRvEnv::ResetScene(uint64_t episode_seed, double* obs) {
   BeginEpisode(episode_seed);
   mjModel* m = model_.get();
   const CommonConfig& cc = cfg_.common;
@@ -67,7 +67,7 @@ void RvRvEnv::Reset(uint64_t episode_seed, double* obs) {
   Observe(Vec3::Zero(), obs);
 }
 
-StepResult RvRvEnv::Step(const double* action, double* obs) {
+StepResult RvRvEnv::StepScene(const double* action, double* obs) {
   double len;
   const Vec3 f = MoveAlongEstimate(action, /*turn_hand=*/true, &len);
   Vec3 tangent, radial;

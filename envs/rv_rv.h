@@ -12,13 +12,14 @@ namespace sa::envs {
 class RvRvEnv : public DirectionEnv {
  public:
   RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
-  void Reset(uint64_t episode_seed, double* obs) override;
-  StepResult Step(const double* action, double* obs) override;
 
   /// Opening angle of the door, degrees (positive when opening).
   double OpeningDeg() const;
 
  private:
+  void ResetScene(uint64_t episode_seed, double* obs) override;
+  StepResult StepScene(const double* action, double* obs) override;
+
   /// Unit tangent of the handle's circle in the opening direction, and the radial unit vector.
   void DoorFrame(Vec3* tangent, Vec3* radial) const;
 

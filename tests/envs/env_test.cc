@@ -202,5 +202,57 @@ TEST(TerminalVariants, UnknownVariantIsAnInputError) {
   EXPECT_THROW(LoadEnvConfig(Config("pr_pr.yaml"), "OR-RV"), InputError);
 }
 
+// observation.history_steps appends the previous (observation, clipped action) pairs, newest
+// first, starting from the first observation at rest; the scene itself is unchanged by it.
+TEST(History, AppendsPreviousObservationsAndActionsNewestFirst) {
+  EnvConfig plain = LoadEnvConfig(Config("pc1_pc1.yaml"));
+  plain.common.history_steps = 0;
+  EnvConfig stacked = plain;
+  stacked.common.history_steps = 2;
+  auto a = MakeEnvs(plain, 1), b = MakeEnvs(stacked, 1);
+  const int d = a[0]->spec().obs_dim;
+  ASSERT_EQ(d, 10);
+  ASSERT_EQ(b[0]->spec().obs_dim, 10 + 2 * 11);
+  EXPECT_EQ(b[0]->spec().obs_names[10], "prev1_n_x");
+  EXPECT_EQ(b[0]->spec().obs_names[20], "prev1_d_n");
+  EXPECT_EQ(b[0]->spec().obs_names[31], "prev2_d_n");
+  std::vector<double> oa(d), ob(b[0]->spec().obs_dim);
+  a[0]->Reset(99, oa.data());
+  b[0]->Reset(99, ob.data());
+  for (int i = 0; i < d; ++i) {
+    EXPECT_EQ(ob[i], oa[i]);
+    EXPECT_EQ(ob[10 + i], oa[i]);
+    EXPECT_EQ(ob[21 + i], oa[i]);
+  }
+  EXPECT_EQ(ob[20], 0.0);
+  EXPECT_EQ(ob[31], 0.0);
+  const double actions[3] = {3.0, -0.25, 0.5};  // the first is clipped to 1
+  std::vector<std::vector<double>> seen = {oa};
+  for (double u : actions) {
+    a[0]->Step(&u, oa.data());
+    b[0]->Step(&u, ob.data());
+    seen.push_back(oa);
+  }
+  for (int i = 0; i < d; ++i) {
+    EXPECT_EQ(ob[i], seen[3][i]);
+    EXPECT_EQ(ob[10 + i], seen[2][i]);
+    EXPECT_EQ(ob[21 + i], seen[1][i]);
+  }
+  EXPECT_EQ(ob[20], 0.5);
+  EXPECT_EQ(ob[31], -0.25);
+  EXPECT_EQ(a[0]->Metrics().force_rmse_n, b[0]->Metrics().force_rmse_n);
+}
+
+TEST(History, OutOfRangeIsAnInputError) {
+  const std::string text = "skill: PC1-PC1\nmodel: ../../models/training/pc1_pc1.xml\n"
+                           "observation:\n  history_steps: 9\n";
+  try {
+    ParseEnvConfig(text, Config("inline.yaml"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("history_steps"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace sa::envs
