@@ -35,6 +35,7 @@ import json, sys
 skill, variant, seed, tr, ev, cl = sys.argv[1:]
 t, e, c = (json.load(open(p)) for p in (tr, ev, cl))
 g = lambda d, k: d.get(k) if d.get(k) is not None else float("nan")
+e["penalty_rate"] = e.get("penalty_rate", e.get("overforce_rate"))  # PC1-PC1 calls it overforce
 # Issue 3's bar: success >= 0.98 and the policy's force figure within 1.1x the classical
 # controller's on the same episodes (PC1-PC1: rmse, detach and overforce <= 0.01).
 key = "force_rmse_n" if skill == "PC1-PC1" else "mean_abs_force_n"

@@ -42,9 +42,10 @@ void Run(const Opts& o) {
   ro.progress_line = !o.quiet;
   ro.stop = &g_stop;
   ro.version = "0.1.0";
-  ro.env_config_yaml = sa::envs::ResolvedEnvConfigYaml(cfg.env);
-  const std::string env_path = cfg.env;
-  sa::ppo::EnvFactory factory = [env_path](int n) { return sa::envs::MakeEnvs(env_path, n); };
+  sa::envs::EnvConfig env = sa::envs::LoadEnvConfig(cfg.env);
+  if (cfg.env_max_error_deg >= 0) env.common.max_error_deg = cfg.env_max_error_deg;
+  ro.env_config_yaml = sa::envs::EnvConfigToYaml(env);  // what the policy was trained on
+  sa::ppo::EnvFactory factory = [env](int n) { return sa::envs::MakeEnvs(env, n); };
 
   // Ctrl-C (and SIGTERM) ask the loop to save and stop after the current iteration; a second
   // Ctrl-C kills at once (SA_RESETHAND), which is safe too: checkpoints are atomic.

@@ -49,9 +49,12 @@ StepResult DirectionEnv::FinishStep(const Vec3& f, const Vec3& dir_true, bool go
   const CommonConfig& cc = cfg_.common;
   StepResult r;
   r.reward = -f.norm();
-  metrics_.episode_return += r.reward;
   metrics_.final_dir_error_deg = AngleDeg(c_, dir_true);
   if (f.norm() > cc.safety_stop_n) {
+    // Aborting must never pay: charge the remaining steps at the stop force, as if the episode
+    // had run to its time-out there (without it, a far-sighted policy learns to end costly
+    // episodes by crashing into the stop).
+    r.reward -= cc.safety_stop_n * (cc.max_steps - t_);
     r.terminated = true;
     FirePenalty("safety stop |f| > " + std::to_string(static_cast<int>(cc.safety_stop_n)) + " N");
   } else if (terminate_on_goal && goal) {
@@ -59,6 +62,7 @@ StepResult DirectionEnv::FinishStep(const Vec3& f, const Vec3& dir_true, bool go
   } else if (t_ >= cc.max_steps) {
     r.truncated = true;
   }
+  metrics_.episode_return += r.reward;
   if (r.terminated || r.truncated) {
     EndEpisode(goal);
     r.success = metrics_.success;

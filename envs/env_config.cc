@@ -110,7 +110,7 @@ EnvConfig ParseConfig(ConfigReader r) {
     p.target_force_n = th.PositiveDouble("target_force_n", p.target_force_n);
     p.f_max = static_cast<int>(th.Int("f_max", p.f_max, 1, 10000));
     p.reward_force_error =
-        th.Choice("reward_force_error", p.reward_force_error, {"normal", "vector"});
+        th.Choice("reward_force_error", p.reward_force_error, {"normal", "normal_floor", "paper"});
     p.surface_tilt_deg = ReadRange(rnd, "surface_tilt_deg", p.surface_tilt_deg, 0, 45);
     p.initial_force_n = ReadRange(rnd, "initial_force_n", p.initial_force_n, 0, 1000);
     c.classical.kp_m_per_n = cl.Double("kp_m_per_n", c.classical.kp_m_per_n, 0, 0.01);

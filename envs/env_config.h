@@ -80,10 +80,11 @@ struct Pc1Pc1Config {
   double target_force_n = 10;   // f_c
   double dn_max_m = 0.003;      // displacement along the observed normal at action 1
   int f_max = 15;               // overforce when floor(|df|/f_step) > f_max (paper's f_max)
-  // The force error the reward and the f_max test measure. "normal": df's component along the
-  // observed normal, the force d_n regulates. "vector": the paper's |df|, which also counts the
-  // sliding friction along the wipe (mu f_c), so its optimum lies at f_c / (1 + mu^2), below f_c.
-  std::string reward_force_error = "normal";
+  // The force error the reward and the f_max test measure: "normal_floor" floor(|F-u - f_c| /
+  // f_step), the paper's f_desk of the force its text says the skill controls (section 4.3);
+  // "normal" the same without the floor; "paper" the printed floor(|df| / f_step), which also
+  // counts df's tangential part (sliding friction, the observed normal's error): off f_c.
+  std::string reward_force_error = "normal_floor";
   Range surface_tilt_deg{0, 10};
   Range initial_force_n{1, 4};  // pre-state PC1: already in contact
 };

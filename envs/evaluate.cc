@@ -114,6 +114,19 @@ Json SummaryJson(const EvalResult& r) {
   Json failures = Json::MakeObject();
   for (const auto& [k, v] : reasons) failures[k] = v;
   j["failures"] = failures;
+  // Each failed episode (its index k reproduces it: EpisodeSeed(seed, 0, k)), with its step.
+  Json failed = Json::MakeArray();
+  for (size_t k = 0; k < r.episodes.size(); ++k) {
+    const EpisodeMetrics& e = r.episodes[k];
+    if (e.success) continue;
+    Json f;
+    f["episode"] = static_cast<int64_t>(k);
+    f["error_angle_deg"] = e.error_angle_deg;
+    f["peak_force_n"] = e.peak_force_n;
+    f["failure"] = e.failure;
+    failed.Push(f);
+  }
+  j["failed_episodes"] = failed;
   return j;
 }
 

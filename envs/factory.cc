@@ -27,8 +27,4 @@ std::vector<std::unique_ptr<Env>> MakeEnvs(const std::string& config_path, int n
   return MakeEnvs(LoadEnvConfig(config_path), n);
 }
 
-std::string ResolvedEnvConfigYaml(const std::string& config_path) {
-  return EnvConfigToYaml(LoadEnvConfig(config_path));
-}
-
 }  // namespace sa::envs

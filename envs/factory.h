@@ -13,10 +13,6 @@ namespace sa::envs {
 /// once (InputError naming file:line:key on bad input); the MJCF is compiled once and copied.
 std::vector<std::unique_ptr<Env>> MakeEnvs(const std::string& config_path, int n);
 
-/// The config file's resolved content (every key with its value, defaults filled in) as YAML
-/// text, for saving beside runs and inside policy files.
-std::string ResolvedEnvConfigYaml(const std::string& config_path);
-
 }  // namespace sa::envs
 
 #include "envs/env_config.h"

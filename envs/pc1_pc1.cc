@@ -54,9 +54,10 @@ double Pc1Pc1Env::ForceErrorSteps(const Vec3& f) const {
 }
 
 double Pc1Pc1Env::RewardForceErrorSteps(const Vec3& f) const {
-  if (cfg_.pc1.reward_force_error == "vector") return ForceErrorSteps(f);
-  const double e = f.dot(n_obs_) - cfg_.pc1.target_force_n;
-  return std::floor(std::fabs(e) / cfg_.common.f_step_n);
+  const std::string& kind = cfg_.pc1.reward_force_error;
+  if (kind == "paper") return ForceErrorSteps(f);
+  const double e = std::fabs(f.dot(n_obs_) - cfg_.pc1.target_force_n) / cfg_.common.f_step_n;
+  return kind == "normal_floor" ? std::floor(e) : e;
 }
 
 void Pc1Pc1Env::Observe(const Vec3& f, double* obs) const {
@@ -90,7 +91,8 @@ StepResult Pc1Pc1Env::StepScene(const double* action, double* obs) {
   const bool goal = CheckSkill(f, d_, n_obs_.cross(d_), n_obs_, travel_, planned_travel_, 1e-9);
   const double f_desk = RewardForceErrorSteps(f);
   const bool detached = f.dot(n_obs_) < cc.delta_zero_n;
-  if (f_desk > pc.f_max) FirePenalty("f_desk > f_max (F-u > delta-collision)");
+  // The paper's collision test counts whole f_step units whatever the reward's resolution.
+  if (std::floor(f_desk) > pc.f_max) FirePenalty("f_desk > f_max (F-u > delta-collision)");
   StepResult r;
   if (penalty_) {
     metrics_.detached = detached;

@@ -3,7 +3,10 @@
 // normal n (3), target displacement direction d (3), unit force error (3), floor(|df|/f_step) (1),
 // where df = f - f_d and f_d = f_0 + (f_c - f_0.n) n (f_0: sensor reading at contact = its bias,
 // zero in simulation). Action: d_n along n added to the step_m tangent step. Reward and
-// termination: the paper's piecewise formula with f_max and f_step.
+// termination: the paper's piecewise formula with f_max and f_step, where f_desk measures the
+// force error the paper's text says the skill controls, F-u - f_c along n
+// (thresholds.reward_force_error: normal_floor); the printed |df| also counts df's tangential
+// part (sliding friction, the observed normal's error), whose optimum lies off f_c ("paper").
 #pragma once
 
 #include "envs/contact_env.h"

@@ -15,6 +15,8 @@ TrainConfig Parse(ConfigReader& r) {
   c.n_envs = static_cast<int>(r.Int("n_envs", c.n_envs, 1, 4096));
   c.total_steps = r.Int("total_steps", c.total_steps, 1);
   c.seed = static_cast<uint64_t>(r.Int("seed", static_cast<int64_t>(c.seed), 0));
+  ConfigReader ov = r.Child("env_overrides");
+  c.env_max_error_deg = ov.Double("max_error_deg", c.env_max_error_deg, 0, 90);
 
   ConfigReader p = r.Child("ppo");
   c.n_steps = static_cast<int>(p.Int("n_steps", c.n_steps, 1, 1 << 20));
@@ -91,8 +93,9 @@ std::string TrainConfig::ToYaml() const {
   o << "env: " << env << "\n"
     << "n_envs: " << n_envs << "\n"
     << "total_steps: " << total_steps << "\n"
-    << "seed: " << seed << "\n"
-    << "ppo:\n"
+    << "seed: " << seed << "\n";
+  if (env_max_error_deg >= 0) o << "env_overrides:\n  max_error_deg: " << env_max_error_deg << "\n";
+  o << "ppo:\n"
     << "  n_steps: " << n_steps << "\n"
     << "  batch_size: " << batch_size << "\n"
     << "  n_epochs: " << n_epochs << "\n"

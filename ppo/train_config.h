@@ -13,6 +13,9 @@ struct TrainConfig {
   int n_envs = 8;
   int64_t total_steps = 1'000'000;
   uint64_t seed = 1;
+  // env_overrides: the training distribution may be wider than the env config's (evaluation)
+  // one, so the policy also meets the edge of the evaluated range (domain randomisation margin).
+  double env_max_error_deg = -1;  // >= 0: replaces the env's randomisation.max_error_deg
 
   // ppo: (SB3 PPO names and defaults)
   int n_steps = 2048;      // per env and rollout

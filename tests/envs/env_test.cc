@@ -254,5 +254,65 @@ TEST(History, OutOfRangeIsAnInputError) {
   }
 }
 
+// Paper section 4.3: the wipe controls F-u to f_c. The printed f_desk = floor(|df| / f_step)
+// also counts df's tangential part (the sliding friction along the wipe and the observed normal's
+// error, about 1.4 N of friction in these episodes), so under reward_force_error "paper" a
+// controller that holds F-u at f_c still loses reward (0.3 units a step here: its optimum is off
+// f_c), while the default measures F-u - f_c alone and loses none. Same episodes, same actions.
+TEST(Pc1Reward, PrintedForceErrorPenalisesHoldingTheTargetNormalForce) {
+  EnvConfig normal = LoadEnvConfig(Config("pc1_pc1.yaml"));
+  normal.common.history_steps = 0;
+  normal.pc1.reward_force_error = "normal_floor";
+  EnvConfig paper = normal;
+  paper.pc1.reward_force_error = "paper";
+  auto a = MakeEnvs(normal, 1), b = MakeEnvs(paper, 1);
+  auto pi = MakeBaseline("classical", normal);
+  std::vector<double> oa(10), ob(10);
+  int steady_steps = 0;
+  double loss_normal = 0, loss_paper = 0;  // f_max/2 - reward, summed over steady steps
+  for (int k = 0; k < 10; ++k) {
+    a[0]->Reset(EpisodeSeed(5, 0, k), oa.data());
+    b[0]->Reset(EpisodeSeed(5, 0, k), ob.data());
+    pi->Reset();
+    for (int t = 0; t < normal.common.max_steps - 1; ++t) {
+      double u;
+      pi->Act(oa.data(), &u);
+      const StepResult ra = a[0]->Step(&u, oa.data());
+      const StepResult rb = b[0]->Step(&u, ob.data());
+      ASSERT_EQ(oa, ob);  // the reward definition does not touch the physics
+      if (t < 40) continue;  // past the PI's transient: F-u within a step of f_c
+      ++steady_steps;
+      loss_normal += normal.pc1.f_max / 2.0 - ra.reward;
+      loss_paper += normal.pc1.f_max / 2.0 - rb.reward;
+    }
+  }
+  ASSERT_GT(steady_steps, 300);
+  EXPECT_LT(loss_normal / steady_steps, 0.02);
+  EXPECT_GT(loss_paper / steady_steps, 0.15);
+}
+
+// The safety stop ends a PR-PR / RV-RV episode charging the remaining steps at the stop force:
+// the return of a stopped episode is below that of running on at the stop force to the time-out.
+TEST(SafetyStop, ChargesTheRemainingStepsAtTheStopForce) {
+  EnvConfig cfg = LoadEnvConfig(Config("rv_rv.yaml"));
+  cfg.common.safety_stop_n = 60;  // the open-loop door (straight tangent) passes 60 N
+  auto envs = MakeEnvs(cfg, 1);
+  std::vector<double> obs(envs[0]->spec().obs_dim), act(envs[0]->spec().act_dim, 0.0);
+  envs[0]->Reset(EpisodeSeed(3, 0, 0), obs.data());
+  StepResult r;
+  int t = 0;
+  double before = 0;
+  do {
+    before += r.reward;
+    r = envs[0]->Step(act.data(), obs.data());
+    ++t;
+  } while (!r.terminated && !r.truncated);
+  ASSERT_TRUE(r.terminated);
+  ASSERT_LT(t, cfg.common.max_steps);
+  EXPECT_FALSE(envs[0]->Metrics().success);  // (its reason: the first penalty, delta-collision)
+  EXPECT_LE(r.reward, -60.0 * (cfg.common.max_steps - t + 1));
+  EXPECT_NEAR(envs[0]->Metrics().episode_return, before + r.reward, 1e-9);
+}
+
 }  // namespace
 }  // namespace sa::envs

@@ -160,6 +160,25 @@ TEST(TrainConfig, LogStdScheduleIsReadStrictly) {
   EXPECT_THROW(ParseTrainConfig(head + "  log_std_schedule: cosine\n", "t.yaml"), InputError);
 }
 
+TEST(TrainConfig, EnvOverridesAreReadStrictlyAndSaved) {
+  TrainConfig c = ParseTrainConfig("env: toy.yaml\nenv_overrides:\n  max_error_deg: 18\n", "t.yaml");
+  EXPECT_EQ(c.env_max_error_deg, 18);
+  // The resolved config round-trips.
+  EXPECT_EQ(ParseTrainConfig(c.ToYaml(), "t.yaml").env_max_error_deg, 18);
+  EXPECT_LT(ParseTrainConfig("env: toy.yaml\n", "t.yaml").env_max_error_deg, 0);  // none
+  for (const char* bad : {"env_overrides:\n  max_error_deg: 95\n",
+                          "env_overrides:\n  clearance_m: 0.001\n"}) {
+    try {
+      ParseTrainConfig(std::string("env: toy.yaml\n") + bad, "t.yaml");
+      FAIL() << "expected an InputError for " << bad;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("t.yaml:3"), std::string::npos) << what;
+      EXPECT_NE(what.find("env_overrides"), std::string::npos) << what;
+    }
+  }
+}
+
 TEST(Run, ResumeThroughRunFolderMatchesOneRun) {
   TrainConfig c = ToyConfig();
   c.total_steps = 8 * 512;
