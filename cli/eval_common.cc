@@ -16,13 +16,17 @@
 namespace sa::cli {
 
 void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, const std::string& skill,
-                        int obs_dim, int act_dim) {
+                        int obs_dim, int act_dim, const std::vector<std::string>& obs_names) {
   const envs::EnvSpec spec = envs::MakeEnvs(cfg, 1)[0]->spec();
   if (skill != spec.name || obs_dim != spec.obs_dim || act_dim != spec.act_dim)
     throw InputError(file + ": policy for " + skill + " (obs " + std::to_string(obs_dim) + ", act " +
                      std::to_string(act_dim) + ") does not fit env " + cfg.file + " (" + spec.name +
                      ", obs " + std::to_string(spec.obs_dim) + ", act " +
                      std::to_string(spec.act_dim) + ")");
+  for (size_t i = 0; i < obs_names.size() && i < spec.obs_names.size(); ++i)
+    if (obs_names[i] != spec.obs_names[i])
+      throw InputError(file + ": policy input " + std::to_string(i) + " is '" + obs_names[i] +
+                       "' but env " + cfg.file + " observes '" + spec.obs_names[i] + "' there");
 }
 
 std::unique_ptr<envs::Controller> MakeController(const envs::EnvConfig& cfg,
@@ -33,13 +37,13 @@ std::unique_ptr<envs::Controller> MakeController(const envs::EnvConfig& cfg,
     throw InputError("--checkpoint and --policy: give one of them");
   if (!checkpoint.empty()) {
     auto p = std::make_shared<const ppo::CheckpointPolicy>(ppo::LoadCheckpointPolicy(checkpoint));
-    CheckPolicyFitsEnv(cfg, checkpoint, p->skill, p->obs_dim, p->act_dim);
+    CheckPolicyFitsEnv(cfg, checkpoint, p->skill, p->obs_dim, p->act_dim, p->obs_names);
     return std::make_unique<ppo::PolicyController>(p);
   }
   if (!policy.empty()) {
     auto c = policies::LoadPolicyController(policy);
     CheckPolicyFitsEnv(cfg, policy, c->policy().skill(), c->policy().obs_dim(),
-                       c->policy().act_dim());
+                       c->policy().act_dim(), c->policy().data().obs_names);
     return c;
   }
   return envs::MakeBaseline(baseline, cfg);

@@ -18,9 +18,11 @@ std::unique_ptr<envs::Controller> MakeController(const envs::EnvConfig& cfg,
                                                  const std::string& checkpoint,
                                                  const std::string& policy);
 
-/// InputError naming `file` unless a policy for (skill, obs_dim, act_dim) fits the env config.
+/// InputError naming `file` unless a policy for (skill, obs_dim, act_dim) fits the env config
+/// and, where the policy names its inputs, they are the env's observation components (e.g. the
+/// same observation.history_steps).
 void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, const std::string& skill,
-                        int obs_dim, int act_dim);
+                        int obs_dim, int act_dim, const std::vector<std::string>& obs_names);
 
 /// One row per result: controller, success rate, forces and the env's specific metrics.
 void PrintSummaryTable(const std::vector<envs::EvalResult>& results);

@@ -51,11 +51,11 @@ StepResult DirectionEnv::FinishStep(const Vec3& f, const Vec3& dir_true, bool go
   r.reward = -f.norm();
   metrics_.final_dir_error_deg = AngleDeg(c_, dir_true);
   if (f.norm() > cc.safety_stop_n) {
-    // Aborting must never pay: charge the remaining steps at the stop force, as if the episode
-    // had run to its time-out there (without it, a far-sighted policy learns to end costly
-    // episodes by crashing into the stop).
-    r.reward -= cc.safety_stop_n * (cc.max_steps - t_);
-    r.terminated = true;
+    // The stop protects the simulation, it is not part of the task: it truncates the episode (the
+    // trainer bootstraps from the value of the state it stopped in) rather than terminating it,
+    // so crashing into it never pays. As a termination, ending costly episodes that way beat
+    // running on (docs/training.md: RV-RV with gamma 0.995 learned exactly that).
+    r.truncated = true;
     FirePenalty("safety stop |f| > " + std::to_string(static_cast<int>(cc.safety_stop_n)) + " N");
   } else if (terminate_on_goal && goal) {
     r.terminated = true;

@@ -21,6 +21,9 @@ contact:
 observation:
   noise_floor_n: 0.5
   f_step_n: 1.0
+  # The paper's observation plus the previous 2 (observation, action) pairs: the policy can then
+  # integrate like the PI (memoryless: rmse 1.3x the PI's; 1 step: 1.1-1.3x; 2: 0.96-1.05x).
+  history_steps: 2
 randomisation:
   max_error_deg: 10
   surface_tilt_deg: [0, 10]
@@ -31,6 +34,7 @@ thresholds:
   safety_stop_n: 400
   target_force_n: 10      # f_c
   f_max: 15
+  reward_force_error: normal_floor   # f_desk of F-u - f_c (paper's text); "paper": of |df|
 action:
   dn_max_m: 0.003
 classical:

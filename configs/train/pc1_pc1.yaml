@@ -10,7 +10,7 @@ ppo:
   n_epochs: 10
   learning_rate: 3.0e-4
   lr_schedule: linear     # annealed to 0 at total_steps
-  gamma: 0.9              # SB3 0.99: rmse 1.46x classical; 0.9: 1.30-1.33x (docs/training.md)
+  gamma: 0.9              # SB3 0.99: rmse 1.46x classical (memoryless obs); 0.9: 1.30-1.33x (docs/training.md)
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0

@@ -291,9 +291,9 @@ TEST(Pc1Reward, PrintedForceErrorPenalisesHoldingTheTargetNormalForce) {
   EXPECT_GT(loss_paper / steady_steps, 0.15);
 }
 
-// The safety stop ends a PR-PR / RV-RV episode charging the remaining steps at the stop force:
-// the return of a stopped episode is below that of running on at the stop force to the time-out.
-TEST(SafetyStop, ChargesTheRemainingStepsAtTheStopForce) {
+// The safety stop ends a PR-PR / RV-RV episode as a truncation (the trainer bootstraps from the
+// stopped state's value), not a termination, so ending an episode there never pays; it fails.
+TEST(SafetyStop, TruncatesTheEpisodeAndFails) {
   EnvConfig cfg = LoadEnvConfig(Config("rv_rv.yaml"));
   cfg.common.safety_stop_n = 60;  // the open-loop door (straight tangent) passes 60 N
   auto envs = MakeEnvs(cfg, 1);
@@ -301,17 +301,16 @@ TEST(SafetyStop, ChargesTheRemainingStepsAtTheStopForce) {
   envs[0]->Reset(EpisodeSeed(3, 0, 0), obs.data());
   StepResult r;
   int t = 0;
-  double before = 0;
   do {
-    before += r.reward;
     r = envs[0]->Step(act.data(), obs.data());
     ++t;
   } while (!r.terminated && !r.truncated);
-  ASSERT_TRUE(r.terminated);
-  ASSERT_LT(t, cfg.common.max_steps);
-  EXPECT_FALSE(envs[0]->Metrics().success);  // (its reason: the first penalty, delta-collision)
-  EXPECT_LE(r.reward, -60.0 * (cfg.common.max_steps - t + 1));
-  EXPECT_NEAR(envs[0]->Metrics().episode_return, before + r.reward, 1e-9);
+  EXPECT_LT(t, cfg.common.max_steps);  // before the time-out
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_FALSE(r.success);
+  EXPECT_LT(r.reward, -60.0);  // the step's own -|f|
+  EXPECT_FALSE(envs[0]->Metrics().success);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "envs/evaluate.h"
+#include "envs/factory.h"
 #include "policies/policy_controller.h"
 
 namespace sa::envs {
@@ -14,6 +15,8 @@ TEST(Pretrained, PoliciesLoadAndSucceed) {
     auto ctrl = policies::LoadPolicyController(root + "/models/policies/" + name + ".h5");
     EnvConfig cfg = LoadEnvConfig(root + "/configs/envs/" + name + ".yaml");
     EXPECT_EQ(ctrl->policy().skill(), cfg.common.skill);
+    // The file's inputs are the env's observation (e.g. the same history_steps).
+    EXPECT_EQ(ctrl->policy().data().obs_names, MakeEnvs(cfg, 1)[0]->spec().obs_names) << name;
     EvalOptions o;
     o.episodes = 20;
     o.threads = 2;
