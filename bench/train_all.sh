@@ -17,7 +17,7 @@ mkdir -p "$out"
 seeds=${SEEDS:-"1 2 3"}
 episodes=${EPISODES:-500}
 table=$out/table.tsv
-printf "skill\tvariant\tseed\ttrain_s\tsteps_per_s\tsuccess\tmean_abs_force_n\tforce_rmse_n\tdetach\tpenalty\tclassical\tratio\tbar\n" > "$table"
+printf "skill\tvariant\tseed\ttrain_s\trollout_s\tlearn_s\tsteps_per_s\tsuccess\tmean_abs_force_n\tforce_rmse_n\tdetach\tpenalty\tclassical\tratio\tbar\n" > "$table"
 
 run() {  # skill variant train_config env_config
   local skill=$1 variant=$2 cfg=$3 env=$4
@@ -44,7 +44,8 @@ ok = g(e, "success_rate") >= 0.98 and ratio <= 1.1
 if skill == "PC1-PC1":
     ok = ok and g(e, "detach_rate") <= 0.01 and g(e, "penalty_rate") <= 0.01
 bar = ("met" if ok else "MISSED") if variant == "default" else "-"
-print("\t".join(str(x) for x in [skill, variant, seed, round(t["wall_s"], 1), round(t["steps_per_s"]),
+print("\t".join(str(x) for x in [skill, variant, seed, round(t["wall_s"], 1),
+      round(t["rollout_s"], 1), round(t["learn_s"], 1), round(t["steps_per_s"]),
       g(e, "success_rate"), round(g(e, "mean_abs_force_n"), 3), round(g(e, "force_rmse_n"), 3),
       g(e, "detach_rate"), g(e, "penalty_rate"), round(g(c, key), 3), "%.3fx" % ratio, bar]))
 PY
@@ -56,4 +57,5 @@ run RV-RV default configs/train/rv_rv.yaml configs/envs/rv_rv.yaml
 run PC1-PC1 default configs/train/pc1_pc1.yaml configs/envs/pc1_pc1.yaml
 run PR-PR direction_only configs/train/pr_pr_direction_only.yaml configs/envs/pr_pr_direction_only.yaml
 run RV-RV direction_only configs/train/rv_rv_direction_only.yaml configs/envs/rv_rv_direction_only.yaml
+echo "train_all: $SECONDS s"
 column -t -s $'\t' "$table"
