@@ -76,7 +76,7 @@ def sweep_plot(data, out):
         x = [p["error_deg"] for p in run["sweep"]]
         y = [p["success_rate"] for p in run["sweep"]]
         ax.plot(x, y, "o-", color=color(run["controller"]), label=run["controller"])
-    ax.axvline(data["max_error_deg"], color="gray", ls=":", lw=0.8, label="training max error")
+    ax.axvline(data["max_error_deg"], color="gray", ls=":", lw=0.8, label="max error of the evaluated range")
     ax.set_xlabel("demonstration error angle [deg]")
     ax.set_ylabel("success rate (50 episodes)")
     ax.set_ylim(-0.03, 1.03)
