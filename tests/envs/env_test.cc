@@ -85,21 +85,26 @@ TEST(VecEnv, BitIdenticalForOneAndTwoThreads) {
 }
 
 TEST(VecEnv, RestoredStateContinuesExactly) {
-  const std::string cfg = Config("pr_pr.yaml");
-  VecEnvState mid;
-  const auto full = RunVec(cfg, 2, 60, &mid, 50);  // crosses an episode boundary (40 steps)
-  VecEnv vec(MakeEnvs(cfg, 4), 2);
-  const int n = vec.size(), od = vec.spec().obs_dim, ad = vec.spec().act_dim;
-  std::vector<double> obs(n * od), act(n * ad), rew(n), fin(n * od);
-  std::vector<uint8_t> term(n), trunc(n);
-  vec.RestoreState(mid, obs.data());
-  std::mt19937_64 rng(3);
-  for (int t = 0; t < 50 * n * ad; ++t) std::uniform_real_distribution<double>(-1, 1)(rng);
-  const size_t row = n * od + n;
-  for (int t = 50; t < 60; ++t) {
-    for (auto& a : act) a = std::uniform_real_distribution<double>(-1, 1)(rng);
-    vec.Step(act.data(), obs.data(), rew.data(), term.data(), trunc.data(), fin.data());
-    EXPECT_EQ(0, std::memcmp(obs.data(), full.data() + t * row, n * od * sizeof(double))) << t;
+  // PR-PR crosses an episode boundary (40 steps); PC1-PC1 (random actions end its episodes early)
+  // also rebuilds its observation history (history_steps 2) by the replay.
+  for (const char* name : {"pr_pr.yaml", "pc1_pc1.yaml"}) {
+    const std::string cfg = Config(name);
+    VecEnvState mid;
+    const auto full = RunVec(cfg, 2, 60, &mid, 50);
+    VecEnv vec(MakeEnvs(cfg, 4), 2);
+    const int n = vec.size(), od = vec.spec().obs_dim, ad = vec.spec().act_dim;
+    std::vector<double> obs(n * od), act(n * ad), rew(n), fin(n * od);
+    std::vector<uint8_t> term(n), trunc(n);
+    vec.RestoreState(mid, obs.data());
+    std::mt19937_64 rng(3);
+    for (int t = 0; t < 50 * n * ad; ++t) std::uniform_real_distribution<double>(-1, 1)(rng);
+    const size_t row = n * od + n;
+    for (int t = 50; t < 60; ++t) {
+      for (auto& a : act) a = std::uniform_real_distribution<double>(-1, 1)(rng);
+      vec.Step(act.data(), obs.data(), rew.data(), term.data(), trunc.data(), fin.data());
+      EXPECT_EQ(0, std::memcmp(obs.data(), full.data() + t * row, n * od * sizeof(double)))
+          << name << " step " << t;
+    }
   }
 }
 
