@@ -22,7 +22,10 @@ void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, con
     throw InputError(file + ": policy for " + skill + " (obs " + std::to_string(obs_dim) + ", act " +
                      std::to_string(act_dim) + ") does not fit env " + cfg.file + " (" + spec.name +
                      ", obs " + std::to_string(spec.obs_dim) + ", act " +
-                     std::to_string(spec.act_dim) + ")");
+                     std::to_string(spec.act_dim) + ")" +
+                     (skill == spec.name && act_dim == spec.act_dim
+                          ? ": trained with another observation.history_steps?"
+                          : ""));
   for (size_t i = 0; i < obs_names.size() && i < spec.obs_names.size(); ++i)
     if (obs_names[i] != spec.obs_names[i])
       throw InputError(file + ": policy input " + std::to_string(i) + " is '" + obs_names[i] +

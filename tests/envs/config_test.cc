@@ -94,5 +94,41 @@ TEST(Cli, BadInputExitsWithCode2) {
   EXPECT_EQ(RunCli("eval --help"), 0);
 }
 
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A policy trained with another observation history does not fit the env: exit 2, not garbage.
+TEST(Cli, PolicyWithOtherObservationIsRefused) {
+  const std::string src = SA_SOURCE_DIR, bin = SA_BINARY_DIR;
+  std::string text = ReadText(src + "/configs/envs/pc1_pc1.yaml");
+  const size_t at = text.find("history_steps: 2");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 16, "history_steps: 0");
+  text.replace(text.find("model: ../../"), 13, "model: " + src + "/");
+  const std::string env = bin + "/pc1_no_history.yaml";
+  std::ofstream(env) << text;
+  const std::string policy = src + "/models/policies/pc1_pc1.h5";
+  EXPECT_EQ(RunCli("eval --env " + env + " --policy " + policy + " --episodes 2"), 2);
+  EXPECT_EQ(RunCli("eval --env " + src + "/configs/envs/pc1_pc1.yaml --policy " + policy +
+                   " --episodes 2"), 0);
+}
+
+// The train config's env_overrides reach the training envs and the run's saved env config.
+TEST(Cli, TrainAppliesEnvOverrides) {
+  const std::string src = SA_SOURCE_DIR, bin = SA_BINARY_DIR;
+  const std::string cfg = bin + "/tiny_overrides.yaml", run = bin + "/tiny_overrides_run";
+  std::ofstream(cfg) << "env: " << src << "/configs/envs/pc1_pc1.yaml\n"
+                     << "n_envs: 2\ntotal_steps: 256\nenv_overrides:\n  max_error_deg: 12.5\n"
+                     << "ppo:\n  n_steps: 64\n  batch_size: 64\n  n_epochs: 1\n"
+                     << "eval:\n  every_steps: 1000000\n  episodes: 1\n";
+  std::system(("rm -rf " + run).c_str());
+  ASSERT_EQ(RunCli("train " + cfg + " --out " + run + " --threads 1 --quiet"), 0);
+  const std::string saved = ReadText(run + "/env_config.yaml");
+  EXPECT_NE(saved.find("max_error_deg: 12.5"), std::string::npos) << saved;
+  EXPECT_NE(ReadText(run + "/config.yaml").find("max_error_deg: 12.5"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sa::envs
