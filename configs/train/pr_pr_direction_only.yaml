@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pr_pr_direction_only.yaml
 n_envs: 8
-total_steps: 600000     # 100-151 s on 1 thread on the loaded box (docs/training.md)
+total_steps: 900000     # 600k: seed 5 stops at 1.35x classical, still improving (docs/training.md)
 seed: 1
 env_overrides:
   # Train on demonstration errors up to 16.5 deg, 10% beyond the evaluated 15 deg. Without it
