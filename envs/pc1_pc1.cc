@@ -11,6 +11,10 @@ Pc1Pc1Env::Pc1Pc1Env(const EnvConfig& cfg, const std::shared_ptr<const mjModel>&
   surface_body_ = BodyId(m, "surface");
   board_geom_ = GeomId(m, "board");
   pad_geom_ = GeomId(m, "pad");
+  const std::string& kind = cfg.pc1.reward_force_error;  // validated by the config reader
+  reward_error_ = kind == "paper"          ? RewardError::kPaper
+                  : kind == "normal_floor" ? RewardError::kNormalFloor
+                                           : RewardError::kNormal;
   DeclareSpaces({"n_x", "n_y", "n_z", "d_x", "d_y", "d_z", "dfhat_x", "dfhat_y", "dfhat_z", "f_desk"},
                 {"d_n"});
 }
@@ -54,10 +58,9 @@ double Pc1Pc1Env::ForceErrorSteps(const Vec3& f) const {
 }
 
 double Pc1Pc1Env::RewardForceErrorSteps(const Vec3& f) const {
-  const std::string& kind = cfg_.pc1.reward_force_error;
-  if (kind == "paper") return ForceErrorSteps(f);
+  if (reward_error_ == RewardError::kPaper) return ForceErrorSteps(f);
   const double e = std::fabs(f.dot(n_obs_) - cfg_.pc1.target_force_n) / cfg_.common.f_step_n;
-  return kind == "normal_floor" ? std::floor(e) : e;
+  return reward_error_ == RewardError::kNormalFloor ? std::floor(e) : e;
 }
 
 void Pc1Pc1Env::Observe(const Vec3& f, double* obs) const {

@@ -27,6 +27,10 @@ class Pc1Pc1Env : public ContactEnv {
   /// The reward's f_desk: as above, or of df's normal component (reward_force_error).
   double RewardForceErrorSteps(const Vec3& f) const;
 
+  // reward_force_error, decoded once at construction (not a string compare per step).
+  enum class RewardError { kNormal, kNormalFloor, kPaper };
+  RewardError reward_error_;
+
   int surface_body_, board_geom_, pad_geom_;
   Vec3 n_true_, n_obs_, d_;
   Vec3 p_cmd_;
