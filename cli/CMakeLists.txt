@@ -4,7 +4,7 @@ add_executable(skillagent main.cc ${verb_sources} ${helper_sources})
 target_include_directories(skillagent PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(skillagent PRIVATE sa_common CLI11::CLI11 mujoco::mujoco)
 # Link every component library that exists.
-foreach(lib sa_policies sa_envs sa_ppo sa_export sa_skills sa_robots sa_render)
+foreach(lib sa_policies sa_envs sa_ppo sa_export sa_skills sa_robots sa_render sa_executor)
   if(TARGET ${lib})
     target_link_libraries(skillagent PRIVATE ${lib})
   endif()
