@@ -28,8 +28,10 @@ class RobotLoader {
     RobotLoader loader(r, robot.get());
     loader.ReadModel();
     loader.ReadFrames();
+    loader.ReadPosture();
     loader.ReadJoints(overrides);
     loader.ReadIkOptions();
+    loader.ReadExecution();
     r.Finish();
     loader.ComputeBasePose();
     return robot;
@@ -67,12 +69,49 @@ class RobotLoader {
     else
       r_.String("ft_site", "");
     robot_->reference_qpos_.assign(m->qpos0, m->qpos0 + m->nq);
-    const std::string key = r_.String("keyframe", "");
-    if (!key.empty()) {
-      int k = mj_name2id(m, mjOBJ_KEY, key.c_str());
-      if (k < 0) r_.Fail("keyframe", "no keyframe named '" + key + "' in " + robot_->mjcf_path_);
-      robot_->reference_qpos_.assign(m->key_qpos + k * m->nq, m->key_qpos + (k + 1) * m->nq);
+  }
+
+  // `posture`: joint name -> position of the joints the IK does not move (e.g. a parked arm).
+  // It lives in the config, not in an MJCF keyframe, so the robot's MJCF can be composed with a
+  // scene (a keyframe's qpos length would no longer match the composed model).
+  void ReadPosture() {
+    ConfigReader c = r_.Child("posture");
+    const mjModel* m = robot_->model_;
+    if (!c.node().IsDefined() || c.node().IsNull()) return;
+    if (!c.node().IsMap()) r_.Fail("posture", "expected a mapping joint name -> position");
+    for (const auto& kv : c.node()) {
+      const std::string name = kv.first.as<std::string>();
+      const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+      if (j < 0) c.Fail(name, "no joint named '" + name + "' in " + robot_->mjcf_path_);
+      if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
+        c.Fail(name, "joint '" + name + "' must be a hinge or slide joint");
+      const bool limited = m->jnt_limited[j];
+      const double lo = limited ? m->jnt_range[2 * j] : -std::numeric_limits<double>::infinity();
+      const double hi = limited ? m->jnt_range[2 * j + 1] : std::numeric_limits<double>::infinity();
+      robot_->reference_qpos_[m->jnt_qposadr[j]] = c.Double(name, 0.0, lo, hi);
+      robot_->posture_[name] = robot_->reference_qpos_[m->jnt_qposadr[j]];
     }
+  }
+
+  // The executor's settings of this robot (robots/robot.h ExecutionSettings).
+  void ReadExecution() {
+    ExecutionSettings& e = robot_->execution_;
+    ConfigReader w = r_.Child("workspace");
+    const std::vector<double> p = w.Doubles("position", {e.workspace_position.x(),
+                                                          e.workspace_position.y(),
+                                                          e.workspace_position.z()}, 3);
+    for (int i = 0; i < 3; ++i) {
+      if (!std::isfinite(p[i])) w.Fail("position", "must be finite");
+      e.workspace_position[i] = p[i];
+    }
+    e.workspace_yaw_rad = w.Double("yaw_deg", 0.0, -180.0, 180.0) * M_PI / 180.0;
+    ConfigReader h = r_.Child("hand_coupling");
+    e.coupling_stiffness_n_per_m = h.Double("stiffness_n_per_m", e.coupling_stiffness_n_per_m, 1.0, 1e7);
+    e.coupling_damping_ratio_s = h.Double("damping_ratio_s", e.coupling_damping_ratio_s, 0.0, 1.0);
+    e.coupling_wrist_stiffness_nm_per_rad =
+        h.Double("wrist_stiffness_nm_per_rad", e.coupling_wrist_stiffness_nm_per_rad, 0.01, 1e7);
+    ConfigReader pd = r_.Child("joint_pd");
+    e.pd_gain_scale = pd.Double("gain_scale", e.pd_gain_scale, 1e-3, 1e4);
   }
 
   bool MovesTool(int joint_id) const {

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +59,20 @@ struct IkOptions {
   uint64_t seed = 1;              ///< seed of the restart generator of each solver
 };
 
+/// How the executor carries a hand with this robot (the `workspace`, `hand_coupling` and
+/// `joint_pd` sections of a robot config). Scenes are placed so that their `work` site lands at
+/// the workspace point; the hand hangs from the tool site's body through a compliant coupling
+/// (the training envs' hand: 5 kN/m, C/K = 20 ms); the joint PD gains of the MJCF are scaled so
+/// the arm is much stiffer than that coupling.
+struct ExecutionSettings {
+  Eigen::Vector3d workspace_position{0.6, 0.0, 0.8};  ///< world frame, m
+  double workspace_yaw_rad = 0;                        ///< heading of the scene's +x (its depth)
+  double coupling_stiffness_n_per_m = 5000;
+  double coupling_damping_ratio_s = 0.02;              ///< C/K
+  double coupling_wrist_stiffness_nm_per_rad = 1250;
+  double pd_gain_scale = 1;  ///< kp x scale, kv x sqrt(scale) for every PD actuator of the robot
+};
+
 /// Changes to a config applied at load time (CLI switches such as "lock the torso").
 struct RobotOverrides {
   std::vector<std::string> lock;    ///< joints to hold at home (removed from the IK)
@@ -101,9 +116,12 @@ class Robot {
   const std::vector<IkJoint>& locked_joints() const { return locked_; }
   /// Home posture of the IK joints.
   const Eigen::VectorXd& home() const { return home_; }
-  /// Full-model qpos used for every joint the IK does not move (keyframe + locked homes).
+  /// Full-model qpos used for every joint the IK does not move (qpos0, the config's posture, locked homes).
   const std::vector<double>& reference_qpos() const { return reference_qpos_; }
   const IkOptions& ik_options() const { return ik_options_; }
+  const ExecutionSettings& execution() const { return execution_; }
+  /// The config's `posture` entries (joints outside the IK held at these positions).
+  const std::map<std::string, double>& posture() const { return posture_; }
 
   int tool_site() const { return tool_site_; }
   int ft_site() const { return ft_site_; }
@@ -155,6 +173,8 @@ class Robot {
   Eigen::VectorXd home_;
   std::vector<double> reference_qpos_;
   IkOptions ik_options_;
+  ExecutionSettings execution_;
+  std::map<std::string, double> posture_;
   int tool_site_ = -1;
   int ft_site_ = -1;
   int base_body_ = -1;

@@ -6,7 +6,7 @@ mjcf: ../../models/robots/fetch.xml
 base_body: base_link        # robot base frame (on the floor between the wheels)
 tool_site: tool             # gripper_link origin = grasp centre; z = approach, y = finger axis
 ft_site: wrist_ft           # wrist force/torque sensors "wrist_force" / "wrist_torque"
-keyframe: home              # pose of the joints the IK does not move (head, fingers, wheels)
+# Joints the IK does not move (head, fingers, wheels) stay at 0 unless listed in `posture`.
 
 # Ordered joints the IK may move. home = IK start and null-space posture target: a ready pose
 # with the hand 0.6 m ahead at table height pointing down (the docs' all-zero "home" is a
@@ -36,3 +36,15 @@ ik:
   posture_min_error_m: 1.0e-4
   unreachable_pos_m: 0.01
   unreachable_rot_rad: 0.1
+
+# The executor (docs/executor.md): where this robot works comfortably, how the hand hangs from
+# the tool site's body, and how stiff the joint PD is.
+workspace:
+  position: [0.75, 0.0, 0.80]   # world frame: the scene's `work` site is placed here
+  yaw_deg: 0                    # the scene's depth (+x) points along the robot's +x
+hand_coupling:                  # the training envs' compliant hand (5 kN/m, C/K = 20 ms)
+  stiffness_n_per_m: 5000
+  damping_ratio_s: 0.02
+  wrist_stiffness_nm_per_rad: 1250
+joint_pd:
+  gain_scale: 50                # MJCF kp x 50, kv x sqrt(50): the arm 9-10x stiffer than the coupling

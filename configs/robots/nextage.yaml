@@ -1,5 +1,5 @@
 # NEXTAGE OPEN robot adapter: the right arm carries the hand, the left arm is parked at the init
-# pose (MJCF keyframe "home"). Facts: shared/robots/nextage_kinematics.yaml. Velocity limits are
+# pose (`posture` below). Facts: shared/robots/nextage_kinematics.yaml. Velocity limits are
 # the real VRML (hrpsys) uvlimit values; the URDF's 0.5 rad/s are placeholders. Add the waist
 # with `locked: false` below or `--unlock CHEST_JOINT0` on the command line.
 name: nextage
@@ -7,7 +7,14 @@ mjcf: ../../models/robots/nextage.xml
 base_body: WAIST            # robot base frame (0.97 m above the floor)
 tool_site: tool             # derived hand tip (-0.199, 0, 0) in RARM_JOINT5_Link; z = approach
 ft_site: wrist_ft           # wrist force/torque sensors "wrist_force" / "wrist_torque"
-keyframe: home              # both arms at HIRONX._InitialPose
+# The left arm parked at HIRONX._InitialPose (the right arm's init pose is the joints' home).
+posture:
+  LARM_JOINT0: 0.010471975511965976
+  LARM_JOINT1: 0.0
+  LARM_JOINT2: -1.7453292519943295
+  LARM_JOINT3: -0.26529004630313807
+  LARM_JOINT4: 0.16406094968746698
+  LARM_JOINT5: -0.05585053606381855
 
 # Ordered joints the IK may move; home = the init pose (IK start and posture target).
 joints:
@@ -34,3 +41,15 @@ ik:
   posture_min_error_m: 1.0e-4
   unreachable_pos_m: 0.01
   unreachable_rot_rad: 0.1
+
+# The executor (docs/executor.md): where this robot works comfortably, how the hand hangs from
+# the tool site's body, and how stiff the joint PD is.
+workspace:
+  position: [0.45, -0.25, 1.00]  # world frame: the scene's `work` site is placed here
+  yaw_deg: 0
+hand_coupling:
+  stiffness_n_per_m: 5000
+  damping_ratio_s: 0.02
+  wrist_stiffness_nm_per_rad: 1250
+joint_pd:
+  gain_scale: 50

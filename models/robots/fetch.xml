@@ -290,9 +290,4 @@
     <torque name="wrist_torque" site="wrist_ft"/>
   </sensor>
 
-  <keyframe>
-    <!-- qpos order: r_wheel, l_wheel, torso, head pan, head tilt, 7 arm joints, r/l finger.
-         Home = the docs' "Fetch Home Pose" (all zero). -->
-    <key name="home" qpos="0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
-  </keyframe>
 </mujoco>

@@ -18,7 +18,9 @@
     wrist force/torque sensor on the hand body reads only external (contact) wrenches.
   - Tool site "tool" (right hand) / "tool_l" at the derived hand tip (-0.199, 0, 0) of J5, oriented
     by the project's tool-frame convention (z = approach direction = -x of J5, y = J5 y).
-  - Home keyframe = HIRONX._InitialPose (SRDF init_rtm) for both arms; the left arm is parked there.
+  - No keyframe (a keyframe's qpos length breaks when the model is composed with a scene): the
+    init pose HIRONX._InitialPose (SRDF init_rtm) of both arms is in configs/robots/nextage.yaml
+    (IK joints' home, the parked left arm's posture).
   Robot geoms use contype 1 / conaffinity 0: they touch the floor and scene objects, not each other.
 -->
 <mujoco model="nextage">
@@ -280,10 +282,4 @@
     <torque name="wrist_torque_l" site="wrist_ft_l"/>
   </sensor>
 
-  <keyframe>
-    <!-- qpos order: CHEST, HEAD0, HEAD1, RARM J0..J5, LARM J0..J5; both arms at the init pose -->
-    <key name="home" qpos="0 0 0
-      -0.010471975511965976 0.0 -1.7453292519943295 0.26529004630313807 0.16406094968746698 0.05585053606381855
-      0.010471975511965976 0.0 -1.7453292519943295 -0.26529004630313807 0.16406094968746698 -0.05585053606381855"/>
-  </keyframe>
 </mujoco>

@@ -77,7 +77,16 @@ TEST(RobotConfig, OtherMistakesAreNamed) {
   EXPECT_NE(e.find("'mjcf'"), std::string::npos) << e;
   EXPECT_NE(e.find("missing.xml"), std::string::npos) << e;
   e = ErrorOf(Header() + pan + "keyframe: nope\n");
-  EXPECT_NE(e.find("'keyframe'"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'keyframe'"), std::string::npos) << e;
+  e = ErrorOf(Header() + pan + "posture:\n  no_joint: 0.1\n");
+  EXPECT_NE(e.find("posture.no_joint"), std::string::npos) << e;
+  EXPECT_NE(e.find("no joint named 'no_joint'"), std::string::npos) << e;
+  e = ErrorOf(Header() + pan + "posture:\n  head_tilt_joint: 3.0\n");
+  EXPECT_NE(e.find("posture.head_tilt_joint"), std::string::npos) << e;
+  e = ErrorOf(Header() + pan + "joint_pd:\n  gain_scale: 0\n");
+  EXPECT_NE(e.find("joint_pd.gain_scale"), std::string::npos) << e;
+  e = ErrorOf(Header() + pan + "workspace:\n  position: [1, 2]\n");
+  EXPECT_NE(e.find("workspace.position"), std::string::npos) << e;
   e = ErrorOf(Header() + pan, RobotOverrides{{"elbow"}, {}});
   EXPECT_NE(e.find("bad_test.yaml"), std::string::npos) << e;
   EXPECT_NE(e.find("lock elbow"), std::string::npos) << e;
