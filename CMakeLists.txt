@@ -44,7 +44,7 @@ function(sa_openmp target)
 endfunction()
 
 # Component order follows the dependency direction; folders not yet present are skipped.
-set(SA_COMPONENTS common policies envs ppo export skills robots render executor)
+set(SA_COMPONENTS common physics policies envs ppo export skills robots render executor)
 foreach(dir IN LISTS SA_COMPONENTS)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -4,7 +4,7 @@
 file(GLOB executor_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 if(executor_sources)
   sa_library(sa_executor ${executor_sources})
-  target_link_libraries(sa_executor PUBLIC sa_common sa_skills sa_policies sa_robots mujoco::mujoco
+  target_link_libraries(sa_executor PUBLIC sa_common sa_skills sa_policies sa_robots sa_physics mujoco::mujoco
                         Eigen3::Eigen)
   sa_openmp(sa_executor)
 endif()

@@ -52,4 +52,4 @@ hand_coupling:
   damping_ratio_s: 0.02
   wrist_stiffness_nm_per_rad: 1250
 joint_pd:
-  gain_scale: 50
+  gain_scale: 100               # MJCF kp x 100, kv x 10: the arm about 10x stiffer than the coupling

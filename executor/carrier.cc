@@ -1,0 +1,202 @@
+#include "executor/carrier.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/config.h"
+#include "physics/compliance.h"
+
+namespace sa::executor {
+
+namespace {
+constexpr double kImpedance = 0.9;  // the training envs' flat impedance
+}
+
+Carrier::Carrier(std::shared_ptr<const World> world, double control_period_s)
+    : world_(std::move(world)),
+      m_(mj_copyModel(nullptr, world_->model())),
+      d_(mj_makeData(m_)),
+      ik_(world_->robot_ptr()) {
+  substeps_ = std::max(1, static_cast<int>(std::lround(control_period_s / m_->opt.timestep)));
+  const int n = world_->robot().dof();
+  q_target_ = world_->robot().home();
+  q_prev_ = q_target_;
+  q_interp_.resize(n);
+  ik_result_.q.resize(n);
+}
+
+Carrier::~Carrier() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+void Carrier::Reset(const Pose& scene_pose, double settle_s) {
+  const mjModel* base = world_->model();
+  // Per-trial state of the model copy: scene pose, welds, constraint parameters.
+  std::copy(base->eq_active, base->eq_active + base->neq, m_->eq_active);
+  std::copy(base->eq_data, base->eq_data + mjNEQDATA * base->neq, m_->eq_data);
+  std::copy(base->eq_solref, base->eq_solref + mjNREF * base->neq, m_->eq_solref);
+  std::copy(base->eq_solimp, base->eq_solimp + mjNIMP * base->neq, m_->eq_solimp);
+  world_->PlaceScene(m_, scene_pose);
+  mj_resetData(m_, d_);
+  std::copy(world_->qpos_home().begin(), world_->qpos_home().end(), d_->qpos);
+  q_target_ = world_->robot().home();
+  q_prev_ = q_target_;
+  ik_counts_ = IkCounts();
+  for (size_t i = 0; i < world_->ik_joints().size(); ++i)
+    if (world_->ik_joints()[i].actuator >= 0)
+      d_->ctrl[world_->ik_joints()[i].actuator] = q_target_[static_cast<int>(i)];
+  // Robot joints outside the IK (posture, locked joints) hold their reference position.
+  const robots::Robot& robot = world_->robot();
+  const mjModel* rm = robot.model();
+  for (int a = 0; a < rm->nu; ++a) {
+    if (rm->actuator_trntype[a] != mjTRN_JOINT) continue;
+    const int rj = rm->actuator_trnid[2 * a];
+    const int wa = mj_name2id(m_, mjOBJ_ACTUATOR, mj_id2name(rm, mjOBJ_ACTUATOR, a));
+    if (wa >= 0) d_->ctrl[wa] = robot.reference_qpos()[rm->jnt_qposadr[rj]];
+  }
+  for (size_t i = 0; i < world_->ik_joints().size(); ++i)
+    if (world_->ik_joints()[i].actuator >= 0)
+      d_->ctrl[world_->ik_joints()[i].actuator] = q_target_[static_cast<int>(i)];
+  mj_forward(m_, d_);
+  // The commanded hand pose is the tool site's pose at the joint targets (the hand itself hangs
+  // a little below it under gravity: m g / K = 2.4 mm).
+  target_ = ik_.ToolPose(q_target_);
+  Hold(static_cast<int>(std::lround(settle_s / control_period_s())));
+}
+
+void Carrier::PhysicsStep(const Eigen::VectorXd& q_cmd) {
+  const auto& joints = world_->ik_joints();
+  for (size_t i = 0; i < joints.size(); ++i)
+    if (joints[i].actuator >= 0) d_->ctrl[joints[i].actuator] = q_cmd[static_cast<int>(i)];
+  mj_step1(m_, d_);
+  // Feed-forward gravity (and Coriolis) compensation of the robot's own dofs only.
+  for (int dof : world_->robot_dofs()) d_->qfrc_applied[dof] = d_->qfrc_bias[dof];
+  mj_step2(m_, d_);
+  if (hook_) hook_(m_, d_);
+}
+
+Vec3 Carrier::ToolForceWorld() const {
+  // The sensor reads the tool's interaction with the hand in the site frame; the wrench the world
+  // exerts on the tool is minus that (with gravity: plus the tool's weight, removed by the skill's
+  // bias, paper section 4.3).
+  Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> r(d_->site_xmat + 9 * world_->ft_site());
+  return -(r * Eigen::Map<const Vec3>(d_->sensordata + world_->ft_force_adr()));
+}
+
+Vec3 Carrier::ToolTorqueWorld() const {
+  Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> r(d_->site_xmat + 9 * world_->ft_site());
+  return -(r * Eigen::Map<const Vec3>(d_->sensordata + world_->ft_torque_adr()));
+}
+
+CarryStatus Carrier::Step(const Pose& hand_target, Vec3* f_world, Vec3* tau_world) {
+  const robots::Robot& robot = world_->robot();
+  CarryStatus status = CarryStatus::kOk;
+  ++ik_counts_.tracking_solves;
+  ik_.Track(hand_target, q_target_, control_period_s(), &ik_result_);
+  if (ik_result_.status != robots::IkStatus::kConverged) {
+    // Tracking can end on the wrong elbow branch against the limits (robots/ik.h): re-solve
+    // globally from the posture seed instead of failing the task.
+    ++ik_counts_.global_resolves;
+    ik_.Solve(hand_target, robot.home(), &ik_result_);
+    if (ik_result_.status != robots::IkStatus::kConverged) {
+      ++ik_counts_.unreachable;
+      status = CarryStatus::kUnreachable;
+    }
+  }
+  q_prev_ = q_target_;
+  if (status == CarryStatus::kOk) {
+    q_target_ = ik_result_.q;
+    robot.Clamp(q_target_);  // IK guarantees the limits; this keeps the guarantee explicit
+    target_ = hand_target;
+    ik_counts_.max_pos_err_m = std::max(ik_counts_.max_pos_err_m, ik_result_.pos_err_m);
+  }
+  Vec3 f_sum = Vec3::Zero(), tau_sum = Vec3::Zero();
+  for (int k = 1; k <= substeps_; ++k) {
+    const double alpha = static_cast<double>(k) / substeps_;
+    q_interp_ = q_prev_ + alpha * (q_target_ - q_prev_);
+    PhysicsStep(q_interp_);
+    f_sum += ToolForceWorld();
+    tau_sum += ToolTorqueWorld();
+  }
+  if (f_world) *f_world = f_sum / substeps_;
+  if (tau_world) *tau_world = tau_sum / substeps_;
+  return status;
+}
+
+void Carrier::Hold(int steps, Vec3* f_world) {
+  Vec3 f_sum = Vec3::Zero();
+  for (int s = 0; s < steps; ++s)
+    for (int k = 0; k < substeps_; ++k) {
+      PhysicsStep(q_target_);
+      f_sum += ToolForceWorld();
+    }
+  if (f_world) *f_world = steps > 0 ? Vec3(f_sum / (steps * substeps_)) : ToolForceWorld();
+}
+
+Pose Carrier::ToolPose() const {
+  const int b = world_->tool_body();
+  Pose p;
+  p.pos = Vec3(d_->xpos[3 * b], d_->xpos[3 * b + 1], d_->xpos[3 * b + 2]);
+  p.quat = Quat(d_->xquat[4 * b], d_->xquat[4 * b + 1], d_->xquat[4 * b + 2], d_->xquat[4 * b + 3])
+               .normalized();
+  return p;
+}
+
+void Carrier::Attach(const std::string& object) {
+  const int eq = world_->attach_eq(object);
+  if (eq < 0) throw InputError("object '" + object + "' was not declared attachable");
+  // relpose = the object (body2) in the tool's (body1) frame, now: attaching exerts no force.
+  const int b1 = world_->tool_body(), b2 = m_->eq_obj2id[eq];
+  const Quat q1(d_->xquat[4 * b1], d_->xquat[4 * b1 + 1], d_->xquat[4 * b1 + 2], d_->xquat[4 * b1 + 3]);
+  const Quat q2(d_->xquat[4 * b2], d_->xquat[4 * b2 + 1], d_->xquat[4 * b2 + 2], d_->xquat[4 * b2 + 3]);
+  const Vec3 p1(d_->xpos[3 * b1], d_->xpos[3 * b1 + 1], d_->xpos[3 * b1 + 2]);
+  const Vec3 p2(d_->xpos[3 * b2], d_->xpos[3 * b2 + 1], d_->xpos[3 * b2 + 2]);
+  const Vec3 rel_p = q1.conjugate() * (p2 - p1);
+  const Quat rel_q = (q1.conjugate() * q2).normalized();
+  mjtNum* data = m_->eq_data + mjNEQDATA * eq;
+  for (int i = 0; i < 3; ++i) data[i] = 0;
+  for (int i = 0; i < 3; ++i) data[3 + i] = rel_p[i];
+  data[6] = rel_q.w();
+  data[7] = rel_q.x();
+  data[8] = rel_q.y();
+  data[9] = rel_q.z();
+  m_->eq_active[eq] = 1;
+}
+
+void Carrier::Release(const std::string& object) {
+  const int eq = world_->attach_eq(object);
+  if (eq >= 0) m_->eq_active[eq] = 0;
+}
+
+void Carrier::SetCoupling(double k, double ratio, double rot_k) {
+  physics::SetWeld(m_, world_->grip_eq(), k, k * ratio, kImpedance, rot_k);
+}
+
+void Carrier::SetContacts(double k, double ratio, double friction) {
+  const int scene = world_->scene_body();
+  for (int g = 0; g < m_->ngeom; ++g) {
+    if (!(m_->geom_contype[g] & 2)) continue;
+    int b = m_->geom_bodyid[g];
+    bool in_scene = false;
+    for (; b > 0; b = m_->body_parentid[b])
+      if (b == scene) in_scene = true;
+    if (!in_scene) continue;
+    physics::SetGeomContact(m_, g, world_->tool_body(), k, k * ratio, kImpedance, friction);
+  }
+  // Attach welds: the grasp is as stiff as a contact (training RV-RV: weld at the contact
+  // stiffness, rotational k/4).
+  for (int eq = 0; eq < m_->neq; ++eq)
+    if (eq != world_->grip_eq() && m_->eq_type[eq] == mjEQ_WELD)
+      physics::SetWeld(m_, eq, k, k * ratio, kImpedance, k / 4);
+  for (int j = 0; j < m_->njnt; ++j) {
+    if (!m_->jnt_limited[j] || m_->jnt_type[j] != mjJNT_SLIDE) continue;
+    int b = m_->jnt_bodyid[j];
+    bool in_scene = false;
+    for (; b > 0; b = m_->body_parentid[b])
+      if (b == scene) in_scene = true;
+    if (in_scene) physics::SetJointLimit(m_, j, k, k * ratio, kImpedance);
+  }
+}
+
+}  // namespace sa::executor
