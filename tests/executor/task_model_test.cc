@@ -446,6 +446,7 @@ TEST(TaskModel, ShippedConfigsLoad) {
     ASSERT_NO_THROW(m = LoadTaskModel(entry.path().string())) << entry.path();
     EXPECT_FALSE(m.tasks.empty());
     EXPECT_NE(m.scene.find("models/scenes/"), std::string::npos) << m.scene;
+    EXPECT_TRUE(fs::exists(m.scene)) << m.scene;
     EXPECT_TRUE(m.tasks.front().is_grasp()) << entry.path();
     EXPECT_TRUE(m.tasks.back().is_release()) << entry.path();
   }
@@ -473,7 +474,7 @@ TEST(TaskModel, ShippedConfigsLoad) {
   EXPECT_EQ(w.tasks[1].skill, "NC-PC-a");
   EXPECT_EQ(w.tasks[2].skill, "PC1-PC1");
   EXPECT_EQ(w.tasks[3].skill, "PC-NC-a");
-  EXPECT_TRUE(w.tasks[3].start_position.isApprox(Eigen::Vector3d(0, 0.15, 0)));
+  EXPECT_TRUE(w.tasks[3].start_position.isApprox(Eigen::Vector3d(-0.045, 0.15, 0)));
   EXPECT_EQ(w.tasks[2].object, "eraser");
 }
 
