@@ -124,7 +124,9 @@ std::string Num(double v) {
 
 std::string VecText(const Eigen::Vector3d& v) {
   std::ostringstream ss;
-  ss << std::setprecision(6) << '[' << v.x() << ", " << v.y() << ", " << v.z() << ']';
+  // + 0.0 prints a negated zero as 0, not -0.
+  ss << std::setprecision(6) << '[' << v.x() + 0.0 << ", " << v.y() + 0.0 << ", " << v.z() + 0.0
+     << ']';
   return ss.str();
 }
 
@@ -285,6 +287,7 @@ void CheckTask(ConfigReader& r, Task& t, const SequenceState& st) {
   if (s == "release") {
     if (!t.has("withdraw_direction")) {
       t.withdraw_direction = -st.released->approach_direction;
+      t.withdraw_direction.array() += 0.0;  // no negated zeros in the output
       t.defaulted.insert("withdraw_direction");
     }
     if (!t.has("withdraw_distance_m")) {
@@ -480,6 +483,7 @@ std::vector<std::string> TaskParameters(const std::string& skill) {
 std::string TaskParameterText(const Task& t) {
   std::string out;
   for (const std::string& n : ValuedParameters(t)) {
+    if (n == "object") continue;  // Task::object, set on every task of a grasp
     out += (out.empty() ? "" : "  ") + n + "=" + ParamValueText(t, n);
     const std::string prov = Provenance(t, n);
     if (prov != "given") out += " (" + prov + ")";

@@ -27,7 +27,7 @@ struct Task {
   std::string skill;
   std::string written;  ///< the name as written in the file (an alias such as "drawer-open")
   std::string where;    ///< "file:line" of the task's entry
-  std::string object;   ///< grasp: the scene body to attach
+  std::string object;   ///< grasp: the scene body to attach; later tasks until the release: the held body
   int index = 0;        ///< 0-based position in TaskModel::tasks
 
   Eigen::Vector3d approach_direction = Eigen::Vector3d::Zero();
@@ -88,7 +88,8 @@ const std::vector<std::string>& SupportedSkills();
 /// Names of the parameters a task of `skill` (canonical name, "grasp" or "release") accepts.
 std::vector<std::string> TaskParameters(const std::string& skill);
 
-/// One line per parameter value, e.g. "start_position=[0, 0, 0] (inherited)".
+/// The parameter values on one line (without `object`), e.g.
+/// "detach_direction=[-1, 0, 0]  start_position=[0, 0, 0] (inherited)  end_position=[-0.15, 0, 0]".
 std::string TaskParameterText(const Task& task);
 
 }  // namespace sa::executor
