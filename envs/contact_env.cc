@@ -6,11 +6,16 @@
 namespace sa::envs {
 
 ContactEnv::ContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
-    : cfg_(cfg), model_(CopyModel(base.get())) {
+    : cfg_(cfg), agent_cfg_(AgentConfigFrom(cfg)), model_(CopyModel(base.get())) {
   model_->opt.timestep = cfg_.common.timestep_s;
   data_ = mj_makeData(model_.get());
   hand_.Bind(model_.get());
-  spec_.name = cfg_.common.skill;
+  const skills::AgentSpec agent_spec = skills::MakeAgentSpec(agent_cfg_);
+  spec_.name = agent_spec.skill;
+  spec_.obs_dim = agent_spec.obs_dim;
+  spec_.act_dim = agent_spec.act_dim;
+  spec_.obs_names = agent_spec.obs_names;
+  spec_.act_names = agent_spec.act_names;
   program_ = skills::CompileSkill(cfg_.common.termination);
   thresholds_.delta_zero_n = cfg_.common.delta_zero_n;
   thresholds_.delta_collision_n = cfg_.common.delta_collision_n;
@@ -19,53 +24,6 @@ ContactEnv::ContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel
 }
 
 ContactEnv::~ContactEnv() { mj_deleteData(data_); }
-
-void ContactEnv::DeclareSpaces(std::vector<std::string> obs_names,
-                               std::vector<std::string> act_names) {
-  scene_obs_dim_ = static_cast<int>(obs_names.size());
-  const int k = cfg_.common.history_steps;
-  std::vector<std::string> names = obs_names;
-  for (int h = 1; h <= k; ++h) {
-    const std::string prefix = "prev" + std::to_string(h) + "_";
-    for (const std::string& n : obs_names) names.push_back(prefix + n);
-    for (const std::string& n : act_names) names.push_back(prefix + n);
-  }
-  spec_.obs_dim = static_cast<int>(names.size());
-  spec_.obs_names = std::move(names);
-  spec_.act_dim = static_cast<int>(act_names.size());
-  spec_.act_names = std::move(act_names);
-  history_.assign(static_cast<size_t>(k) * (scene_obs_dim_ + spec_.act_dim), 0.0);
-  last_scene_obs_.assign(scene_obs_dim_, 0.0);
-}
-
-void ContactEnv::Reset(uint64_t episode_seed, double* obs) {
-  ResetScene(episode_seed, obs);
-  // Before the first step the history holds the first observation with zero actions (at rest).
-  const int entry = scene_obs_dim_ + spec_.act_dim;
-  for (size_t e = 0; e < history_.size(); e += entry) {
-    std::copy(obs, obs + scene_obs_dim_, history_.begin() + e);
-    std::fill_n(history_.begin() + e + scene_obs_dim_, spec_.act_dim, 0.0);
-  }
-  std::copy(obs, obs + scene_obs_dim_, last_scene_obs_.begin());
-  AppendHistory(obs);
-}
-
-StepResult ContactEnv::Step(const double* action, double* obs) {
-  const StepResult r = StepScene(action, obs);
-  if (history_.empty()) return r;
-  const int entry = scene_obs_dim_ + spec_.act_dim;
-  std::copy_backward(history_.begin(), history_.end() - entry, history_.end());
-  std::copy(last_scene_obs_.begin(), last_scene_obs_.end(), history_.begin());
-  for (int i = 0; i < spec_.act_dim; ++i)
-    history_[scene_obs_dim_ + i] = std::clamp(action[i], -1.0, 1.0);
-  std::copy(obs, obs + scene_obs_dim_, last_scene_obs_.begin());
-  AppendHistory(obs);
-  return r;
-}
-
-void ContactEnv::AppendHistory(double* obs) const {
-  std::copy(history_.begin(), history_.end(), obs + scene_obs_dim_);
-}
 
 void ContactEnv::BeginEpisode(uint64_t seed) {
   rng_.seed(seed);
@@ -110,16 +68,11 @@ void ContactEnv::Settle() {
   for (int i = 0; i < n; ++i) mj_step(model_.get(), data_);
 }
 
-double ContactEnv::StepLength(int t) const {
-  const int ramp = cfg_.common.ramp_steps;
-  if (t < ramp) return cfg_.common.step_m * (t + 1) / (ramp + 1);
-  return cfg_.common.step_m;
-}
-
-double ContactEnv::ObserveForce(const Vec3& f, double* fhat) const {
-  const double mag = f.norm();
-  for (int i = 0; i < 3; ++i) fhat[i] = mag > cfg_.common.noise_floor_n ? f[i] / mag : 0.0;
-  return std::floor(mag / cfg_.common.f_step_n);
+skills::AgentMove ContactEnv::DriveAgent(const double* action, Vec3* f) {
+  const skills::AgentMove m = skills::DecodeAction(agent_cfg_, action, &agent_);
+  hand_.Drive(model_.get(), data_, m.p_from, m.q_from, m.p_to, m.q_to, cfg_.common.substeps, f,
+              nullptr);
+  return m;
 }
 
 void ContactEnv::RecordStep(const Vec3& f, double f_normal, const Vec3& dir_est,
@@ -152,15 +105,10 @@ void ContactEnv::FirePenalty(const std::string& reason) {
 
 bool ContactEnv::CheckSkill(const Vec3& f, const Vec3& s, const Vec3& t, const Vec3& u,
                             double pos_s, double goal_s, double tol_s) {
-  skills::Measurements m;
-  skills::SetDragFromForce(f.data(), s.data(), t.data(), u.data(), &m);
-  m.position = {pos_s, 0, 0};
-  m.goal = {goal_s, 0, 0};
-  skills::Thresholds th = thresholds_;
-  th.goal_tolerance[0] = tol_s;
-  skills::Evaluation e = skills::Evaluate(program_, th, m, /*with_reason=*/false);
+  skills::Evaluation e =
+      skills::CheckStep(program_, thresholds_, f, s, t, u, pos_s, goal_s, tol_s, false);
   if (e.penalty && !penalty_) {
-    e = skills::Evaluate(program_, th, m, /*with_reason=*/true);
+    e = skills::CheckStep(program_, thresholds_, f, s, t, u, pos_s, goal_s, tol_s, true);
     FirePenalty(e.Reason());
   }
   return e.reward;

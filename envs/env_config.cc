@@ -220,4 +220,26 @@ std::string EnvConfigToYaml(const EnvConfig& c) {
   return std::string(e.c_str()) + "\n";
 }
 
+skills::AgentConfig AgentConfigFrom(const EnvConfig& c) {
+  skills::AgentConfig a;
+  a.skill = c.common.skill;
+  a.max_steps = c.common.max_steps;
+  a.step_m = c.common.step_m;
+  a.ramp_steps = c.common.ramp_steps;
+  a.noise_floor_n = c.common.noise_floor_n;
+  a.f_step_n = c.common.f_step_n;
+  a.history_steps = c.common.history_steps;
+  if (a.skill == "PC1-PC1") {
+    a.target_force_n = c.pc1.target_force_n;
+    a.dn_max_m = c.pc1.dn_max_m;
+    a.f_max = c.pc1.f_max;
+  } else {
+    a.direction_only = c.direction.direction_only;
+    a.dc_max = c.direction.dc_max;
+    a.yield_max_m = c.direction.yield_max_m;
+    a.turn_hand = a.skill == "RV-RV";
+  }
+  return a;
+}
+
 }  // namespace sa::envs

@@ -18,13 +18,11 @@ class Pc1Pc1Env : public ContactEnv {
   Pc1Pc1Env(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
 
  private:
-  void ResetScene(uint64_t episode_seed, double* obs) override;
-  StepResult StepScene(const double* action, double* obs) override;
+  void Reset(uint64_t episode_seed, double* obs) override;
+  StepResult Step(const double* action, double* obs) override;
 
-  void Observe(const Vec3& f, double* obs) const;
-  /// floor(|df| / f_step), df = f - f_c n (the observation's f_desk).
-  double ForceErrorSteps(const Vec3& f) const;
-  /// The reward's f_desk: as above, or of df's normal component (reward_force_error).
+  /// The reward's f_desk: the observation's (skills::WipeForceErrorSteps), or of df's normal
+  /// component (reward_force_error).
   double RewardForceErrorSteps(const Vec3& f) const;
 
   // reward_force_error, decoded once at construction (not a string compare per step).
@@ -32,9 +30,7 @@ class Pc1Pc1Env : public ContactEnv {
   RewardError reward_error_;
 
   int surface_body_, board_geom_, pad_geom_;
-  Vec3 n_true_, n_obs_, d_;
-  Vec3 p_cmd_;
-  Quat q_cmd_;
+  Vec3 n_true_;  // the true normal; the observed one and the wipe direction: agent_.n, agent_.d
   double sum_sq_err_ = 0;
   double travel_ = 0, planned_travel_ = 0;  // along d: position S and goal-s
 };

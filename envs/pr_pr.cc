@@ -21,7 +21,7 @@ PrPrEnv::PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& bas
   pegs_[1] = GeomId(m, "peg_front");
 }
 
-void PrPrEnv::ResetScene(uint64_t episode_seed, double* obs) {
+void PrPrEnv::Reset(uint64_t episode_seed, double* obs) {
   BeginEpisode(episode_seed);
   mjModel* m = model_.get();
   const CommonConfig& cc = cfg_.common;
@@ -52,22 +52,20 @@ void PrPrEnv::ResetScene(uint64_t episode_seed, double* obs) {
     SetGeomContact(m, p, channel_body_, k, k * cc.contact_damping_ratio_s, cc.impedance_d, mu);
 
   p_start_ = Vec3::Zero();
-  q_cmd_ = q_channel;  // the peg was grasped aligned with the channel
-  p_cmd_ = p_start_;
-  hand_.Place(m, data_, p_cmd_, q_cmd_);
+  hand_.Place(m, data_, p_start_, q_channel);  // the peg was grasped aligned with the channel
   mj_forward(m, data_);
   Settle();
 
-  c_ = TiltAbout(axis_, DrawErrorRad(), Uniform(0, 2 * M_PI));
+  const Vec3 c0 = TiltAbout(axis_, DrawErrorRad(), Uniform(0, 2 * M_PI));
   commanded_travel_ = 0;
-  Observe(Vec3::Zero(), obs);
+  BeginAgent(p_start_, q_channel, c0, obs);
 }
 
-StepResult PrPrEnv::StepScene(const double* action, double* obs) {
+StepResult PrPrEnv::Step(const double* action, double* obs) {
   double len;
-  const Vec3 f = MoveAlongEstimate(action, /*turn_hand=*/false, &len);
+  const Vec3 f = MoveAlongEstimate(action, &len);
   commanded_travel_ += len;
-  RecordStep(f, f.norm(), c_, axis_);
+  RecordStep(f, f.norm(), agent_.c, axis_);
   // The skill's conditions (skills/ library): penalties F-t, F-u > delta-collision. PR-PR's goal
   // S = goal-s is the commanded travel along the true axis, within (1 - goal_fraction) of it,
   // judged at the end of the fixed-length episode; the terminal variants end at their reward:

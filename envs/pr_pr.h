@@ -12,8 +12,8 @@ class PrPrEnv : public DirectionEnv {
   PrPrEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base);
 
  private:
-  void ResetScene(uint64_t episode_seed, double* obs) override;
-  StepResult StepScene(const double* action, double* obs) override;
+  void Reset(uint64_t episode_seed, double* obs) override;
+  StepResult Step(const double* action, double* obs) override;
 
   int channel_body_;
   int walls_[4];

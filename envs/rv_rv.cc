@@ -33,7 +33,7 @@ void RvRvEnv::DoorFrame(Vec3* tangent, Vec3* radial) const {
   if (closing_) *tangent = -*tangent;
 }
 
-void RvRvEnv::ResetScene(uint64_t episode_seed, double* obs) {
+void RvRvEnv::Reset(uint64_t episode_seed, double* obs) {
   BeginEpisode(episode_seed);
   mjModel* m = model_.get();
   const CommonConfig& cc = cfg_.common;
@@ -54,25 +54,25 @@ void RvRvEnv::ResetScene(uint64_t episode_seed, double* obs) {
   // RV-OR starts with the door open by a drawn angle; the grasp turns with it.
   closing_ = cfg_.common.termination == "RV-OR";
   const double theta0 = -Uniform(cfg_.rv_rv.initial_angle_deg) * M_PI / 180.0;
-  q_cmd_ = Quat(Eigen::AngleAxisd(theta0, Vec3::UnitZ()));
-  p_cmd_ = q_cmd_ * Vec3(radius_, kHandleOffsetY, 0);
-  hand_.Place(m, data_, p_cmd_, q_cmd_);
+  const Quat q_cmd(Eigen::AngleAxisd(theta0, Vec3::UnitZ()));
+  const Vec3 p_cmd = q_cmd * Vec3(radius_, kHandleOffsetY, 0);
+  hand_.Place(m, data_, p_cmd, q_cmd);
   data_->qpos[hinge_qpos_] = theta0;
   mj_forward(m, data_);
   Settle();
 
   Vec3 tangent, radial;
   DoorFrame(&tangent, &radial);
-  c_ = TiltAbout(tangent, DrawErrorRad(), Uniform(0, 2 * M_PI));
-  Observe(Vec3::Zero(), obs);
+  const Vec3 c0 = TiltAbout(tangent, DrawErrorRad(), Uniform(0, 2 * M_PI));
+  BeginAgent(p_cmd, q_cmd, c0, obs);
 }
 
-StepResult RvRvEnv::StepScene(const double* action, double* obs) {
+StepResult RvRvEnv::Step(const double* action, double* obs) {
   double len;
-  const Vec3 f = MoveAlongEstimate(action, /*turn_hand=*/true, &len);
+  const Vec3 f = MoveAlongEstimate(action, &len);  // the hand turns (agent_cfg_.turn_hand)
   Vec3 tangent, radial;
   DoorFrame(&tangent, &radial);
-  RecordStep(f, f.norm(), c_, tangent);
+  RecordStep(f, f.norm(), agent_.c, tangent);
   // The skill's conditions (skills/ library): F-t (radial, the hinge's constraint) or F-u (along
   // the hinge axis) > delta-collision; S = goal-s is the opening angle (rad, section 3.7).
   // OR-RV adds F+s < delta-zero to the goal; RV-OR ends when the frame stops the door

@@ -17,8 +17,8 @@ class RvRvEnv : public DirectionEnv {
   double OpeningDeg() const;
 
  private:
-  void ResetScene(uint64_t episode_seed, double* obs) override;
-  StepResult StepScene(const double* action, double* obs) override;
+  void Reset(uint64_t episode_seed, double* obs) override;
+  StepResult Step(const double* action, double* obs) override;
 
   /// Unit tangent of the handle's circle in the opening direction, and the radial unit vector.
   void DoorFrame(Vec3* tangent, Vec3* radial) const;

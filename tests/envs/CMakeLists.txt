@@ -1,2 +1,3 @@
-sa_test(envs_test physics_test.cc env_test.cc config_test.cc pretrained_test.cc LIBS sa_envs sa_policies)
+sa_test(envs_test physics_test.cc env_test.cc config_test.cc pretrained_test.cc agent_config_test.cc
+        LIBS sa_envs sa_policies)
 add_dependencies(envs_test skillagent)

@@ -1,0 +1,141 @@
+// The skill agent's side of a contact skill (paper sections 4.2, 4.3): the observation it encodes
+// from the wrist force, the action it decodes into the next commanded hand pose, the start-up
+// speed ramp and the skill-condition check of one control step. The training envs (envs/) and
+// the executor both call these functions, so a policy sees exactly what it was trained on.
+//
+// No MuJoCo. The agent works in whatever frame its caller gives it (the envs: the world frame;
+// the executor: a skill frame); every vector of one episode must be in that frame. After
+// BeginEpisode the per-step functions (DecodeAction, Observe, CheckStep without a reason)
+// allocate nothing.
+//
+//   const AgentConfig cfg = ParseAgentConfig(policy.data().env_config_yaml, "policy.h5");
+//   const AgentSpec spec = MakeAgentSpec(cfg);      // obs/act names, as the policy's
+//   AgentState state;
+//   BeginEpisode(cfg, p_hand, q_hand, demo, &state, obs);
+//   loop: policy(obs) -> action;
+//         const AgentMove move = DecodeAction(cfg, action, &state);  // drive p_from -> p_to
+//         Observe(cfg, f_step_mean, &state, obs);
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "skills/reward.h"
+
+namespace sa::skills {
+
+/// What a skill agent needs to know of its environment config. envs/ fills it from its EnvConfig
+/// (envs::AgentConfigFrom), the executor from the env config stored in a policy file
+/// (ParseAgentConfig). Defaults are the env config's defaults.
+struct AgentConfig {
+  std::string skill;          ///< "PR-PR", "RV-RV" or "PC1-PC1"
+  int max_steps = 40;         ///< t_max, control steps (PC1-PC1's planned wipe length)
+  double step_m = 0.005;      ///< displacement per control step along the motion direction
+  int ramp_steps = 3;         ///< speed ramp 1/(n+1), 2/(n+1), ... over the first n steps
+  double noise_floor_n = 0.5; ///< the unit force is zero below this |f|
+  double f_step_n = 1.0;      ///< magnitude bins: floor(|f| / f_step)
+  int history_steps = 0;      ///< previous (observation, clipped action) pairs appended
+  // PR-PR, RV-RV (section 4.3): c_{t+1} = normalize(c_t + dc) and a lateral yield.
+  bool direction_only = false;  ///< the paper's exact action (dc only)
+  double dc_max = 0.05;         ///< |dc| per component at action 1
+  double yield_max_m = 0.005;   ///< lateral yield per component at action 1
+  bool turn_hand = false;       ///< RV-RV: the hand turns with the change of direction
+  // PC1-PC1 (section 4.3): the wipe.
+  double target_force_n = 10;   ///< f_c
+  double dn_max_m = 0.003;      ///< displacement along the observed normal at action 1
+  int f_max = 15;               ///< the observed f_desk saturates at f_max + 1
+
+  friend bool operator==(const AgentConfig&, const AgentConfig&) = default;
+};
+
+/// Reads the agent's keys of a resolved env config (the YAML envs::EnvConfigToYaml writes, e.g.
+/// a policy file's env_config_yaml); the scene-only keys are ignored. Absent keys keep their
+/// defaults. Throws sa::InputError naming `name` and the key for a bad value.
+AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::string& name);
+
+/// The agent's observation and action spaces, as the training env declares them.
+struct AgentSpec {
+  std::string skill;
+  int obs_dim = 0;        ///< scene_obs_dim + history_steps * (scene_obs_dim + act_dim)
+  int act_dim = 0;
+  int scene_obs_dim = 0;  ///< the paper's observation: 7 (PR-PR, RV-RV) or 10 (PC1-PC1)
+  /// e.g. "c_x", "fhat_x", "f_desc", then "prev1_c_x" ... "prev1_dc_x" ... newest first.
+  std::vector<std::string> obs_names;
+  std::vector<std::string> act_names;  ///< "dc_x".."yield_z" or "d_n"
+};
+AgentSpec MakeAgentSpec(const AgentConfig& cfg);
+
+/// The demonstration an episode starts from, in the agent's frame.
+struct Demonstration {
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();       ///< PR-PR, RV-RV: c_0 (unit)
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();          ///< PC1-PC1: observed normal n
+  Eigen::Vector3d wipe_direction = Eigen::Vector3d::Zero();  ///< PC1-PC1: d, unit, in n's plane
+};
+
+/// The agent's state within an episode.
+struct AgentState {
+  bool wipe = false;             ///< PC1-PC1 (set by BeginEpisode: no string compare per step)
+  int t = 0;                     ///< control steps decoded so far
+  int scene_obs_dim = 0, act_dim = 0;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();  ///< PR-PR, RV-RV: direction estimate c_t
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();  ///< PC1-PC1: observed normal
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();  ///< PC1-PC1: wipe direction
+  Eigen::Vector3d p_cmd = Eigen::Vector3d::Zero();             ///< commanded hand position
+  Eigen::Quaterniond q_cmd = Eigen::Quaterniond::Identity();  ///< commanded hand orientation
+  std::vector<double> history;      ///< history_steps x (scene obs, clipped action), newest first
+  std::vector<double> last_obs;     ///< o_t: the next history entry's observation
+  std::vector<double> last_action;  ///< clipped a_t: the next history entry's action
+};
+
+/// One decoded control step: the hand is driven from (p_from, q_from) to (p_to, q_to).
+struct AgentMove {
+  Eigen::Vector3d p_from, p_to;
+  Eigen::Quaterniond q_from, q_to;
+  double step_m = 0;  ///< the step length along the motion direction (speed ramp)
+};
+
+/// Step length of control step t (0-based) with the start-up speed ramp:
+/// step_m (t + 1) / (ramp_steps + 1) for t < ramp_steps, else step_m.
+double StepLength(const AgentConfig& cfg, int t);
+
+/// Starts an episode at the commanded hand pose (p_start, q_start) from the demonstration, and
+/// writes the first observation (zero force; the history holds it with zero actions) into obs
+/// (MakeAgentSpec(cfg).obs_dim values). Sizes the state's buffers (the only allocation).
+void BeginEpisode(const AgentConfig& cfg, const Eigen::Vector3d& p_start,
+                  const Eigen::Quaterniond& q_start, const Demonstration& demo, AgentState* state,
+                  double* obs);
+
+/// Decodes a normalised action (act_dim values, each clipped to [-1, 1]) into the next commanded
+/// hand pose and advances the state (t, c_t, p_cmd, q_cmd):
+/// - PR-PR, RV-RV: c_{t+1} = normalize(c_t + dc_max a[0:3]) (c_t kept if that vanishes); the
+///   hand steps StepLength along c_{t+1} plus the yield yield_max_m a[3:6] projected orthogonal
+///   to c_{t+1}, its norm clamped to the step; with turn_hand (RV-RV) the hand turns by
+///   FromTwoVectors(c_t, c_{t+1}) about the grasp centre (section 4.3).
+/// - PC1-PC1: the hand steps StepLength along d plus dn_max_m a[0] along n.
+AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState* state);
+
+/// The observation after a decoded step, from the step-mean force the environment exerts on
+/// the hand (agent frame, N), with the history (the previous observation and the clipped action
+/// just decoded, newest first) appended. Call once per DecodeAction.
+/// - PR-PR, RV-RV: c_t (3), f/|f| (3, zero below noise_floor_n), min(floor(|f|/f_step), 100).
+/// - PC1-PC1: n (3), d (3), df/|df| (3, df = f - f_c n, zero below the noise floor),
+///   f_desk = min(floor(|df|/f_step), f_max + 1).
+void Observe(const AgentConfig& cfg, const Eigen::Vector3d& f, AgentState* state, double* obs);
+
+/// PC1-PC1's f_desk before saturation: floor(|f - f_c n| / f_step) for the state's normal n.
+double WipeForceErrorSteps(const AgentConfig& cfg, const AgentState& state,
+                           const Eigen::Vector3d& f);
+
+/// Evaluates a skill's reward program (compiled from the paper's rules, skills/reward.h) on one
+/// step: f the force the environment exerts on the hand, (s, t, u) the skill frame (s along the
+/// motion), pos_s the position along s against goal_s within tol_s (which replaces
+/// thresholds.goal_tolerance[s]). `with_reason` formats the library's reason text.
+/// No heap allocation.
+Evaluation CheckStep(const RewardProgram& program, const Thresholds& thresholds,
+                     const Eigen::Vector3d& f, const Eigen::Vector3d& s, const Eigen::Vector3d& t,
+                     const Eigen::Vector3d& u, double pos_s, double goal_s, double tol_s,
+                     bool with_reason);
+
+}  // namespace sa::skills

@@ -1,0 +1,271 @@
+// The skill agent (skills/agent.h): action decoding, the observation's noise floor and bins, the
+// history order, the speed ramp and the step check, and no allocation per step.
+#include "skills/agent.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "tests/policies/alloc_counter.h"
+
+namespace sa::skills {
+namespace {
+
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+AgentConfig Direction(const std::string& skill = "PR-PR") {
+  AgentConfig c;
+  c.skill = skill;
+  c.turn_hand = skill == "RV-RV";
+  return c;  // step 5 mm, ramp 3, dc_max 0.05, yield_max 5 mm, floor 0.5 N, f_step 1 N
+}
+
+AgentConfig Wipe() {
+  AgentConfig c;
+  c.skill = "PC1-PC1";
+  return c;  // f_c 10 N, dn_max 3 mm, f_max 15
+}
+
+void ExpectNear(const Vector3d& a, const Vector3d& b, double tol = 1e-15) {
+  EXPECT_LT((a - b).norm(), tol) << a.transpose() << " vs " << b.transpose();
+}
+
+std::vector<double> Begin(const AgentConfig& cfg, const Demonstration& demo, AgentState* s,
+                          const Vector3d& p = Vector3d::Zero(),
+                          const Quaterniond& q = Quaterniond::Identity()) {
+  std::vector<double> obs(MakeAgentSpec(cfg).obs_dim);
+  BeginEpisode(cfg, p, q, demo, s, obs.data());
+  return obs;
+}
+
+Demonstration AlongX() {
+  Demonstration d;
+  d.direction = Vector3d::UnitX();
+  return d;
+}
+
+TEST(Agent, SpecNamesTheEnvsSpaces) {
+  const AgentSpec pr = MakeAgentSpec(Direction());
+  EXPECT_EQ(pr.obs_dim, 7);
+  EXPECT_EQ(pr.act_dim, 6);
+  EXPECT_EQ(pr.obs_names[6], "f_desc");
+  EXPECT_EQ(pr.act_names[3], "yield_x");
+  AgentConfig only = Direction();
+  only.direction_only = true;
+  EXPECT_EQ(MakeAgentSpec(only).act_dim, 3);
+  AgentConfig wipe = Wipe();
+  wipe.history_steps = 2;
+  const AgentSpec pc = MakeAgentSpec(wipe);
+  EXPECT_EQ(pc.scene_obs_dim, 10);
+  EXPECT_EQ(pc.obs_dim, 32);  // 10 + 2 x (10 + 1), README
+  EXPECT_EQ(pc.obs_names[10], "prev1_n_x");
+  EXPECT_EQ(pc.obs_names[20], "prev1_d_n");
+  EXPECT_EQ(pc.obs_names[31], "prev2_d_n");
+}
+
+TEST(Agent, StepLengthRampsUp) {
+  const AgentConfig c = Direction();
+  EXPECT_DOUBLE_EQ(StepLength(c, 0), 0.005 / 4);
+  EXPECT_DOUBLE_EQ(StepLength(c, 1), 0.005 / 2);
+  EXPECT_DOUBLE_EQ(StepLength(c, 2), 0.005 * 3 / 4);
+  EXPECT_EQ(StepLength(c, 3), 0.005);
+  EXPECT_EQ(StepLength(c, 100), 0.005);
+}
+
+TEST(Agent, DecodesDirectionCorrectionAndYield) {
+  const AgentConfig cfg = Direction();
+  AgentState s;
+  Begin(cfg, AlongX(), &s, Vector3d(1, 2, 3));
+  for (int t = 0; t < 3; ++t) {  // past the ramp, straight on
+    const double zero[6] = {};
+    DecodeAction(cfg, zero, &s);
+  }
+  const Vector3d p0 = s.p_cmd;
+  ExpectNear(p0, Vector3d(1 + 0.005 * 6 / 4, 2, 3));
+  // dc = (0, 0.05, 0); the yield (2.5 mm, 0, 2.5 mm) loses its part along c_new.
+  const double a[6] = {0, 1, 0, 0.5, 0, 0.5};
+  const AgentMove m = DecodeAction(cfg, a, &s);
+  const Vector3d c_new = Vector3d(1, 0.05, 0).normalized();
+  ExpectNear(s.c, c_new);
+  Vector3d yield(0.0025, 0, 0.0025);
+  yield -= yield.dot(c_new) * c_new;
+  ASSERT_LT(yield.norm(), 0.005);  // within the step: not clamped
+  EXPECT_EQ(m.step_m, 0.005);
+  ExpectNear(m.p_from, p0);
+  ExpectNear(m.p_to, p0 + 0.005 * c_new + yield);
+  ExpectNear(s.p_cmd, m.p_to);
+  EXPECT_NEAR(yield.dot(c_new), 0, 1e-18);
+  EXPECT_TRUE(m.q_to.isApprox(Quaterniond::Identity()));  // PR-PR: the hand does not turn
+  EXPECT_EQ(s.t, 4);
+}
+
+TEST(Agent, YieldIsClampedToTheRampedStepAndActionsToOne) {
+  const AgentConfig cfg = Direction();
+  AgentState s;
+  Begin(cfg, AlongX(), &s);
+  const double a[6] = {0, 0, 0, 0, 7, 0};  // clipped to 1: 5 mm, more than the first step
+  const AgentMove m = DecodeAction(cfg, a, &s);
+  EXPECT_EQ(m.step_m, 0.005 / 4);
+  ExpectNear(m.p_to, Vector3d(0.005 / 4, 0.005 / 4, 0));
+  EXPECT_EQ(s.last_action[4], 1.0);
+}
+
+TEST(Agent, DirectionOnlyHasNoYieldAndACancelledCorrectionKeepsTheDirection) {
+  AgentConfig cfg = Direction();
+  cfg.direction_only = true;
+  cfg.dc_max = 1;
+  AgentState s;
+  Begin(cfg, AlongX(), &s);
+  const double a[3] = {-1, 0, 0};  // c + dc = 0
+  const AgentMove m = DecodeAction(cfg, a, &s);
+  ExpectNear(s.c, Vector3d::UnitX());
+  ExpectNear(m.p_to, Vector3d(0.005 / 4, 0, 0));
+}
+
+TEST(Agent, RvRvTurnsTheHandWithTheDirection) {
+  const AgentConfig cfg = Direction("RV-RV");
+  AgentState s;
+  const Quaterniond q0(Eigen::AngleAxisd(0.3, Vector3d::UnitZ()));
+  Begin(cfg, AlongX(), &s, Vector3d::Zero(), q0);
+  const double a[6] = {0, 1, 0, 0, 0, 0};
+  const AgentMove m = DecodeAction(cfg, a, &s);
+  const Vector3d c_new = Vector3d(1, 0.05, 0).normalized();
+  const Quaterniond want = Quaterniond::FromTwoVectors(Vector3d::UnitX(), c_new) * q0;
+  EXPECT_TRUE(m.q_to.isApprox(want, 1e-15));
+  EXPECT_NEAR(Eigen::AngleAxisd(m.q_to * q0.inverse()).angle(), std::atan(0.05), 1e-12);
+  EXPECT_TRUE(m.q_from.isApprox(q0));
+}
+
+TEST(Agent, WipeStepsAlongDAndPressesAlongN) {
+  const AgentConfig cfg = Wipe();
+  Demonstration demo;
+  demo.normal = Vector3d::UnitZ();
+  demo.wipe_direction = Vector3d::UnitX();
+  AgentState s;
+  Begin(cfg, demo, &s, Vector3d(0, 0, -0.001));
+  const double a[1] = {-0.5};
+  const AgentMove m = DecodeAction(cfg, a, &s);
+  ExpectNear(m.p_to, Vector3d(0.005 / 4, 0, -0.001 - 0.0015));
+  EXPECT_TRUE(m.q_to.isApprox(Quaterniond::Identity()));
+}
+
+TEST(Agent, ObservesUnitForceWithNoiseFloorAndMagnitudeBins) {
+  const AgentConfig cfg = Direction();
+  AgentState s;
+  const std::vector<double> first = Begin(cfg, AlongX(), &s);
+  EXPECT_EQ(first, (std::vector<double>{1, 0, 0, 0, 0, 0, 0}));  // at rest: no force
+  std::vector<double> obs(7);
+  const double zero[6] = {};
+  DecodeAction(cfg, zero, &s);
+  Observe(cfg, Vector3d(0.3, 0.3, 0), &s, obs.data());  // |f| = 0.42 N: under the floor
+  EXPECT_EQ(obs, (std::vector<double>{1, 0, 0, 0, 0, 0, 0}));
+  DecodeAction(cfg, zero, &s);
+  Observe(cfg, Vector3d(0, -3, 4), &s, obs.data());  // 5 N
+  EXPECT_EQ(obs, (std::vector<double>{1, 0, 0, 0, -0.6, 0.8, 5}));
+  DecodeAction(cfg, zero, &s);
+  Observe(cfg, Vector3d(0, 0, 4.99), &s, obs.data());
+  EXPECT_EQ(obs[6], 4);
+  DecodeAction(cfg, zero, &s);
+  Observe(cfg, Vector3d(1e4, 0, 0), &s, obs.data());
+  EXPECT_EQ(obs[6], 100);  // saturates
+}
+
+TEST(Agent, WipeObservesTheForceError) {
+  const AgentConfig cfg = Wipe();
+  Demonstration demo;
+  demo.normal = Vector3d::UnitZ();
+  demo.wipe_direction = Vector3d::UnitX();
+  AgentState s;
+  const std::vector<double> first = Begin(cfg, demo, &s);
+  // df = 0 - f_c n: the error points against n, 10 bins.
+  EXPECT_EQ(first, (std::vector<double>{0, 0, 1, 1, 0, 0, 0, 0, -1, 10}));
+  std::vector<double> obs(10);
+  const double a[1] = {0};
+  DecodeAction(cfg, a, &s);
+  Observe(cfg, Vector3d(0.2, 0, 10.1), &s, obs.data());  // |df| = 0.22 N: under the floor
+  EXPECT_EQ(obs, (std::vector<double>{0, 0, 1, 1, 0, 0, 0, 0, 0, 0}));
+  DecodeAction(cfg, a, &s);
+  Observe(cfg, Vector3d(0, 0, 200), &s, obs.data());
+  EXPECT_EQ(obs[9], 16);  // f_max + 1
+  EXPECT_EQ(WipeForceErrorSteps(cfg, s, Vector3d(0, 0, 200)), 190);
+}
+
+TEST(Agent, HistoryHoldsPreviousObservationsAndClippedActionsNewestFirst) {
+  AgentConfig cfg = Direction();
+  cfg.direction_only = true;
+  cfg.history_steps = 2;
+  AgentState s;
+  const std::vector<double> o0 = Begin(cfg, AlongX(), &s);
+  ASSERT_EQ(o0.size(), 27u);  // 7 + 2 x (7 + 3)
+  auto entry = [](const std::vector<double>& obs, int k) {  // prev-k (observation, action)
+    return std::vector<double>(obs.begin() + 7 + 10 * (k - 1), obs.begin() + 7 + 10 * k);
+  };
+  auto cat = [](std::vector<double> o, std::vector<double> a) {
+    o.insert(o.end(), a.begin(), a.end());
+    return o;
+  };
+  const std::vector<double> scene0(o0.begin(), o0.begin() + 7);
+  EXPECT_EQ(entry(o0, 1), cat(scene0, {0, 0, 0}));  // at rest before the first step
+  EXPECT_EQ(entry(o0, 2), cat(scene0, {0, 0, 0}));
+  std::vector<double> o1(27), o2(27);
+  const double a1[3] = {0.5, 2, 0};
+  DecodeAction(cfg, a1, &s);
+  Observe(cfg, Vector3d(0, 2, 0), &s, o1.data());
+  EXPECT_EQ(entry(o1, 1), cat(scene0, {0.5, 1, 0}));  // (o_0, clipped a_1)
+  EXPECT_EQ(entry(o1, 2), cat(scene0, {0, 0, 0}));
+  const std::vector<double> scene1(o1.begin(), o1.begin() + 7);
+  EXPECT_EQ(scene1[4], 1.0);
+  const double a2[3] = {0, 0, -0.25};
+  DecodeAction(cfg, a2, &s);
+  Observe(cfg, Vector3d::Zero(), &s, o2.data());
+  EXPECT_EQ(entry(o2, 1), cat(scene1, {0, 0, -0.25}));
+  EXPECT_EQ(entry(o2, 2), cat(scene0, {0.5, 1, 0}));
+}
+
+TEST(Agent, StepCheckEvaluatesTheSkillsProgram) {
+  const RewardProgram prog = CompileSkill("PR-PR");
+  Thresholds th;
+  th.delta_zero_n = 0.5;
+  th.delta_collision_n = 20;
+  const Vector3d s = Vector3d::UnitX(), t = Vector3d::UnitY(), u = Vector3d::UnitZ();
+  Evaluation e = CheckStep(prog, th, Vector3d(-3, 5, 0), s, t, u, 0.1, 0.1, 0.01, false);
+  EXPECT_FALSE(e.penalty);
+  EXPECT_TRUE(e.reward);  // S = goal-s
+  e = CheckStep(prog, th, Vector3d(-3, 5, 0), s, t, u, 0.05, 0.1, 0.01, false);
+  EXPECT_FALSE(e.reward);
+  e = CheckStep(prog, th, Vector3d(0, -25, 0), s, t, u, 0.1, 0.1, 0.01, true);
+  EXPECT_TRUE(e.penalty);
+  EXPECT_NE(std::string(e.Reason()).find("F-t > delta-collision"), std::string::npos)
+      << e.Reason();
+  e = CheckStep(prog, th, Vector3d(0, -25, 0), s, t, u, 0.1, 0.1, 0.01, false);
+  EXPECT_STREQ(e.Reason(), "");
+}
+
+TEST(Agent, StepsAllocateNothingAfterBegin) {
+  for (const AgentConfig& base : {Direction("RV-RV"), Wipe()}) {
+    AgentConfig cfg = base;
+    cfg.history_steps = 2;
+    Demonstration demo;
+    demo.direction = demo.normal = Vector3d::UnitZ();
+    demo.wipe_direction = Vector3d::UnitX();
+    AgentState s;
+    std::vector<double> obs = Begin(cfg, demo, &s);
+    const RewardProgram prog = CompileSkill(cfg.skill);
+    const Thresholds th;
+    const double a[6] = {0.1, -0.2, 0.3, 0.4, -0.5, 0.6};
+    const uint64_t before = testing::AllocationCount();
+    for (int i = 0; i < 10; ++i) {
+      DecodeAction(cfg, a, &s);
+      Observe(cfg, Vector3d(1, 2, 3), &s, obs.data());
+      CheckStep(prog, th, Vector3d(1, 2, 3), Vector3d::UnitX(), Vector3d::UnitY(),
+                Vector3d::UnitZ(), 0, 1, 0.01, false);
+    }
+    EXPECT_EQ(testing::AllocationCount(), before) << cfg.skill;
+  }
+}
+
+}  // namespace
+}  // namespace sa::skills
