@@ -9,9 +9,8 @@
 #include "common/json.h"
 #include "envs/baselines.h"
 #include "envs/factory.h"
+#include "export/from_checkpoint.h"
 #include "policies/policy_controller.h"
-#include "ppo/checkpoint.h"
-#include "ppo/policy_controller.h"
 
 namespace sa::cli {
 
@@ -32,20 +31,20 @@ void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, con
                        "' but env " + cfg.file + " observes '" + spec.obs_names[i] + "' there");
 }
 
-std::unique_ptr<envs::Controller> MakeController(const envs::EnvConfig& cfg,
+std::unique_ptr<policies::Controller> MakeController(const envs::EnvConfig& cfg,
                                                  const std::string& baseline,
                                                  const std::string& checkpoint,
                                                  const std::string& policy) {
   if (!checkpoint.empty() && !policy.empty())
     throw InputError("--checkpoint and --policy: give one of them");
-  if (!checkpoint.empty()) {
-    auto p = std::make_shared<const ppo::CheckpointPolicy>(ppo::LoadCheckpointPolicy(checkpoint));
-    CheckPolicyFitsEnv(cfg, checkpoint, p->skill, p->obs_dim, p->act_dim, p->obs_names);
-    return std::make_unique<ppo::PolicyController>(p);
-  }
-  if (!policy.empty()) {
-    auto c = policies::LoadPolicyController(policy);
-    CheckPolicyFitsEnv(cfg, policy, c->policy().skill(), c->policy().obs_dim(),
+  if (!checkpoint.empty() || !policy.empty()) {
+    // A checkpoint runs as the policy file it would export to: one runtime controller.
+    auto c = checkpoint.empty()
+                 ? policies::LoadPolicyController(policy)
+                 : std::make_unique<policies::PolicyController>(policies::Policy::FromData(
+                       exporter::LoadCheckpointAsPolicyData(checkpoint), checkpoint));
+    const std::string& file = checkpoint.empty() ? policy : checkpoint;
+    CheckPolicyFitsEnv(cfg, file, c->policy().skill(), c->policy().obs_dim(),
                        c->policy().act_dim(), c->policy().data().obs_names);
     return c;
   }
@@ -97,9 +96,10 @@ std::vector<std::string> BaselineNames(const envs::EnvConfig& cfg) {
 }  // namespace
 
 void WriteReport(const std::string& dir, const std::string& env_path, const envs::EnvConfig& cfg,
-                 const envs::Controller& extra, const envs::EvalResult& main_result, int threads) {
+                 const policies::Controller& extra, const envs::EvalResult& main_result,
+                 int threads) {
   std::filesystem::create_directories(dir);
-  std::vector<std::unique_ptr<envs::Controller>> ctrls;
+  std::vector<std::unique_ptr<policies::Controller>> ctrls;
   for (const auto& n : BaselineNames(cfg)) ctrls.push_back(envs::MakeBaseline(n, cfg));
   bool extra_is_baseline = false;
   for (const auto& c : ctrls) extra_is_baseline |= c->name() == extra.name();

@@ -35,7 +35,7 @@ BenchRow Measure(const envs::EnvConfig& cfg, int threads, const BenchEnvArgs& a)
   for (int i = 0; i < n; ++i)
     static_cast<envs::ContactEnv&>(vec.env(i)).set_physics_timer(&physics_ns[i]);
   const int od = vec.spec().obs_dim, ad = vec.spec().act_dim;
-  std::vector<std::unique_ptr<envs::Controller>> ctrl;
+  std::vector<std::unique_ptr<policies::Controller>> ctrl;
   for (int i = 0; i < n; ++i) ctrl.push_back(envs::MakeBaseline("classical", cfg));
   std::vector<double> obs(n * od), act(n * ad), rew(n), fin(n * od);
   std::vector<uint8_t> term(n), trunc(n);

@@ -30,7 +30,8 @@ void RunEval(const EvalArgs& a) {
   if (a.threads < 1) throw InputError("--threads: must be at least 1");
   envs::EnvConfig cfg = envs::LoadEnvConfig(a.env, a.termination);
   if (a.error_deg >= 0) cfg.common.fixed_error_deg = a.error_deg;
-  std::unique_ptr<envs::Controller> ctrl = MakeController(cfg, a.controller, a.checkpoint, a.policy);
+  std::unique_ptr<policies::Controller> ctrl =
+      MakeController(cfg, a.controller, a.checkpoint, a.policy);
   envs::EvalOptions opt;
   opt.episodes = a.episodes;
   opt.seed = static_cast<uint64_t>(a.seed);

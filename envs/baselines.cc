@@ -7,6 +7,8 @@
 
 namespace sa::envs {
 
+using policies::Controller;
+
 namespace {
 
 class OpenLoop : public Controller {

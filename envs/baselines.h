@@ -8,12 +8,13 @@
 #include <memory>
 #include <string>
 
-#include "envs/controller.h"
+#include "policies/controller.h"
 #include "envs/env_config.h"
 
 namespace sa::envs {
 
 /// Names accepted by MakeBaseline: "open-loop", "classical", "direction-only".
-std::unique_ptr<Controller> MakeBaseline(const std::string& name, const EnvConfig& cfg);
+std::unique_ptr<policies::Controller> MakeBaseline(const std::string& name,
+                                                   const EnvConfig& cfg);
 
 }  // namespace sa::envs

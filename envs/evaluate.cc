@@ -12,10 +12,11 @@
 
 namespace sa::envs {
 
-EvalResult Evaluate(const EnvConfig& cfg, const Controller& controller, const EvalOptions& opt) {
+EvalResult Evaluate(const EnvConfig& cfg, const policies::Controller& controller,
+                    const EvalOptions& opt) {
   const int threads = std::max(1, std::min(opt.threads, opt.episodes));
   auto envs = MakeEnvs(cfg, threads);
-  std::vector<std::unique_ptr<Controller>> ctrls;
+  std::vector<std::unique_ptr<policies::Controller>> ctrls;
   for (int i = 0; i < threads; ++i) ctrls.push_back(controller.Clone());
   EvalResult res;
   res.env = cfg.common.skill;
@@ -34,7 +35,7 @@ EvalResult Evaluate(const EnvConfig& cfg, const Controller& controller, const Ev
     tid = omp_get_thread_num();
 #endif
     Env& env = *envs[tid];
-    Controller& ctrl = *ctrls[tid];
+    policies::Controller& ctrl = *ctrls[tid];
     std::vector<double> obs(spec.obs_dim), act(spec.act_dim);
     const bool trace = k < static_cast<int>(res.traces.size());
     env.set_record_trace(trace);

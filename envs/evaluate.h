@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "common/json.h"
-#include "envs/controller.h"
+#include "envs/env.h"
 #include "envs/env_config.h"
+#include "policies/controller.h"
 
 namespace sa::envs {
 
@@ -41,7 +42,8 @@ struct EvalResult {
   EvalSummary summary;
 };
 
-EvalResult Evaluate(const EnvConfig& cfg, const Controller& controller, const EvalOptions& opt);
+EvalResult Evaluate(const EnvConfig& cfg, const policies::Controller& controller,
+                    const EvalOptions& opt);
 EvalSummary Summarise(const std::string& skill, const std::vector<EpisodeMetrics>& episodes);
 
 /// The summary as JSON with the field names (env, controller, episodes, seed, ...).

@@ -9,10 +9,11 @@
 
 namespace sa::exporter {
 
-/// Converts a loaded checkpoint policy: actor, log-std, frozen obs normalisation, names and
-/// provenance (configs, steps, seed, version). Also fills the reference set with the actions the
-/// trainer's own deterministic controller (ppo::PolicyController) computes, so that loading the
-/// file proves trainer/runtime parity. `source` is recorded (e.g. "runs/pr_pr best checkpoint").
+/// Converts a loaded checkpoint policy (ppo::ToPolicyData: actor, log-std, frozen obs
+/// normalisation, names and provenance). Also fills the reference set with the trainer's
+/// deterministic actions computed from the checkpoint's own normalisation and actor, so that
+/// loading the file proves trainer/runtime parity. `source` is recorded (e.g. "runs/pr_pr best
+/// checkpoint").
 policies::PolicyData PolicyDataFromCheckpoint(const ppo::CheckpointPolicy& checkpoint,
                                               const std::string& source,
                                               const ExportOptions& options = {});

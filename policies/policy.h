@@ -2,8 +2,8 @@
 // docs/policy-format.md) and shared by threads, and a per-thread PolicyWorkspace (DESIGN.md habit
 // 1). Act() allocates nothing (load phase vs run phase, habit 2). No MuJoCo, no trainer code.
 //
-// The deterministic action, computed in double in exactly this order (the trainer's
-// ppo::PolicyController does the same, so the two agree bit for bit):
+// The deterministic action, computed in double in exactly this order (a trainer checkpoint's
+// deterministic action, ppo/checkpoint.h, is the same formula, so the two agree bit for bit):
 //   z[i]  = clamp((obs[i] - obs_mean[i]) / sqrt(obs_var[i] + obs_eps), -obs_clip, obs_clip)
 //           (z = obs when normalisation is disabled)
 //   mu    = MlpForward(actor, z)                      (policies/mlp.h)

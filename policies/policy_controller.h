@@ -1,30 +1,29 @@
-// A policy file as an envs::Controller, for `skillagent eval --policy FILE.h5` and the skill
-// executor. Header-only on purpose: sa_policies stays free of envs/ (and MuJoCo); only code that
-// already uses envs::Controller includes this header (envs/controller.h is header-only too).
+// A policy as a Controller (policies/controller.h), for `skillagent eval --policy FILE.h5` and
+// `--checkpoint`, the trainer's evaluation and the skill executor: every path runs a trained
+// policy through this one runtime controller. Header-only; no envs/, no MuJoCo.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <utility>
 
-#include "envs/controller.h"
+#include "policies/controller.h"
 #include "policies/policy.h"
 
 namespace sa::policies {
 
 /// Deterministic (mean) action of a shared immutable Policy with this controller's own
 /// workspace. Act allocates nothing; Clone shares the weights and brings a new workspace.
-/// It computes exactly what ppo::PolicyController computes from the checkpoint it was exported
-/// from (bit for bit), so `eval --policy` and `eval --checkpoint` give the same metrics.
-class PolicyController : public envs::Controller {
+/// A policy file and the checkpoint it was exported from (ppo::ToPolicyData) act bit for bit
+/// alike, so `eval --policy` and `eval --checkpoint` give the same metrics.
+class PolicyController : public Controller {
  public:
   explicit PolicyController(std::shared_ptr<const Policy> policy)
       : policy_(std::move(policy)), ws_(*policy_) {}
 
-  /// Same name as ppo::PolicyController, so reports of the two paths are identical.
   std::string name() const override { return "policy"; }
   void Act(const double* obs, double* action) override { policy_->Act(obs, ws_, action); }
-  std::unique_ptr<envs::Controller> Clone() const override {
+  std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<PolicyController>(policy_);
   }
 

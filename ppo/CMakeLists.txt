@@ -3,7 +3,7 @@
 option(SA_PPO_NATIVE "Compile the PPO learner for the build machine's CPU (-march=native)" ON)
 
 set(sa_ppo_sources
-  checkpoint.cc evaluate.cc gae.cc learner.cc model.cc policy_controller.cc running_stats.cc
+  checkpoint.cc evaluate.cc gae.cc learner.cc model.cc running_stats.cc
   train_config.cc trainer.cc)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run.cc)
   list(APPEND sa_ppo_sources run.cc)

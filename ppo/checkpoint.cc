@@ -57,6 +57,30 @@ void ObsNormalization::Apply(const double* obs, double* out) const {
     out[i] = std::clamp((obs[i] - mean[i]) / std::sqrt(var[i] + epsilon), -clip, clip);
 }
 
+policies::PolicyData ToPolicyData(const CheckpointPolicy& c, const std::string& source) {
+  policies::PolicyData d;
+  d.skill = c.skill;
+  d.obs_names = c.obs_names;
+  d.act_names = c.act_names;
+  d.actor = c.actor;
+  d.obs_norm.enabled = c.obs_norm.enabled;
+  d.obs_norm.mean.assign(c.obs_norm.mean.data(), c.obs_norm.mean.data() + c.obs_norm.mean.size());
+  d.obs_norm.var.assign(c.obs_norm.var.data(), c.obs_norm.var.data() + c.obs_norm.var.size());
+  d.obs_norm.clip = c.obs_norm.clip;
+  d.obs_norm.eps = c.obs_norm.epsilon;
+  d.log_std.assign(c.log_std.data(), c.log_std.data() + c.log_std.size());
+  d.train_config_yaml = c.train_config_yaml;
+  d.env_config_yaml = c.env_config_yaml;
+  d.train_steps = c.steps;
+  d.seed = c.seed;
+  d.producer = c.version.empty() ? "skillagent" : c.version;
+  d.source = source;
+  // The defaults (scale 1, offset 0, bounds [-1, 1]) clip the mean to [-1, 1] as the trainer does.
+  policies::FillDefaults(d);
+  policies::ValidatePolicyData(d, source);
+  return d;
+}
+
 void CheckpointData::Put(const std::string& name, std::vector<double> v) {
   CheckpointRecord r;
   r.type = 1;

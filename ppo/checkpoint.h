@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "policies/mlp.h"
+#include "policies/policy.h"
 
 namespace sa::ppo {
 
@@ -60,6 +61,12 @@ struct CheckpointPolicy {
 /// (missing, bad magic, future version, checksum mismatch, missing or misshapen record).
 std::string ResolveCheckpointPath(const std::string& run_or_file);
 CheckpointPolicy LoadCheckpointPolicy(const std::string& run_or_file);
+
+/// The checkpoint's policy as policy-file data (actor, log-std, frozen obs normalisation, names,
+/// provenance; action defaults scale 1, offset 0, bounds [-1, 1]: the mean clipped to [-1, 1]),
+/// validated, without a reference set. policies::Policy computes from it the trainer's
+/// deterministic action, clamp(MlpForward(actor, normalised obs), -1, 1), bit for bit.
+policies::PolicyData ToPolicyData(const CheckpointPolicy& checkpoint, const std::string& source);
 
 // ---- Record-level access (used by the trainer for its full resumable state) ----
 

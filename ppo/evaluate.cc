@@ -11,11 +11,11 @@
 namespace sa::ppo {
 
 std::vector<envs::EpisodeMetrics> RunEpisodes(std::vector<std::unique_ptr<envs::Env>>& envs,
-                                              const envs::Controller& controller, uint64_t seed,
+                                              const policies::Controller& controller, uint64_t seed,
                                               int episodes) {
   std::vector<envs::EpisodeMetrics> out(episodes);
   const int workers = static_cast<int>(envs.size());
-  std::vector<std::unique_ptr<envs::Controller>> ctrls;
+  std::vector<std::unique_ptr<policies::Controller>> ctrls;
   for (int w = 0; w < workers; ++w) ctrls.push_back(controller.Clone());
 #ifdef SA_HAVE_OPENMP
 #pragma omp parallel num_threads(workers)
@@ -27,7 +27,7 @@ std::vector<envs::EpisodeMetrics> RunEpisodes(std::vector<std::unique_ptr<envs::
     const int w = 0;
 #endif
     envs::Env& env = *envs[w];
-    envs::Controller& c = *ctrls[w];
+    policies::Controller& c = *ctrls[w];
     std::vector<double> obs(env.spec().obs_dim), act(env.spec().act_dim);
 #ifdef SA_HAVE_OPENMP
 #pragma omp for schedule(dynamic)

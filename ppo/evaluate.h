@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "envs/controller.h"
+#include "policies/controller.h"
 #include "envs/env.h"
 
 namespace sa::ppo {
@@ -14,7 +14,7 @@ namespace sa::ppo {
 /// env of a VecEnv seeded `seed` would draw), so results do not depend on envs.size() (one env
 /// per thread) or scheduling. Returns the metrics in episode order.
 std::vector<envs::EpisodeMetrics> RunEpisodes(std::vector<std::unique_ptr<envs::Env>>& envs,
-                                              const envs::Controller& controller, uint64_t seed,
+                                              const policies::Controller& controller, uint64_t seed,
                                               int episodes);
 
 /// Means over episodes (NaN-valued metrics are averaged over the episodes that have them).

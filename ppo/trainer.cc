@@ -7,7 +7,7 @@
 
 #include "ppo/evaluate.h"
 #include "ppo/gae.h"
-#include "ppo/policy_controller.h"
+#include "policies/policy_controller.h"
 
 namespace sa::ppo {
 
@@ -443,7 +443,10 @@ CheckpointPolicy Trainer::Policy() const {
 
 std::vector<envs::EpisodeMetrics> Trainer::Evaluate(int episodes, uint64_t seed) {
   if (eval_envs_.empty()) eval_envs_ = make_envs_(threads_);
-  PolicyController c(std::make_shared<CheckpointPolicy>(Policy()));
+  // The runtime's controller (as `eval --checkpoint` and `eval --policy`): the same action bit for
+  // bit as the checkpoint's formula (ToPolicyData).
+  const policies::PolicyController c(
+      policies::Policy::FromData(ToPolicyData(Policy(), "trainer evaluation"), "trainer"));
   return RunEpisodes(eval_envs_, c, seed, episodes);
 }
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <filesystem>
 #include <random>
 #include <thread>
+#include <vector>
 
 #include "common/config.h"
 #include "export/policy_writer.h"
@@ -17,7 +19,6 @@
 #include "policies/policy_controller.h"
 #include "ppo/checkpoint.h"
 #include "ppo/evaluate.h"
-#include "ppo/policy_controller.h"
 #endif
 
 namespace sa::testing {
@@ -166,22 +167,31 @@ ppo::CheckpointPolicy RandomCheckpoint(uint64_t seed) {
   return c;
 }
 
+// The trainer's deterministic action, from the checkpoint: clamp(actor(normalised obs), -1, 1).
+void TrainerAction(const ppo::CheckpointPolicy& c, const double* obs, double* action) {
+  policies::MlpWorkspace ws;
+  ws.Resize(c.actor);
+  std::vector<double> z(c.obs_dim);
+  c.obs_norm.Apply(obs, z.data());
+  policies::MlpForward(c.actor, z.data(), ws, action);
+  for (int k = 0; k < c.act_dim; ++k) action[k] = std::clamp(action[k], -1.0, 1.0);
+}
+
 // The acceptance parity: the runtime loaded from the exported file computes the trainer's
-// deterministic action (ppo::PolicyController) bit for bit.
+// deterministic action bit for bit.
 TEST(PolicyExport, RuntimeEqualsTrainerBitForBitOn10000Observations) {
   for (bool norm : {true, false}) {
     ppo::CheckpointPolicy c = RandomCheckpoint(norm ? 11 : 12);
     c.obs_norm.enabled = norm;
     const PolicyData d = exporter::PolicyDataFromCheckpoint(c, "test checkpoint");
     auto p = Policy::LoadImage(exporter::PolicyFileImage(d), "ckpt.h5");
-    ppo::PolicyController trainer(std::make_shared<const ppo::CheckpointPolicy>(c));
     policies::PolicyWorkspace ws(*p);
     const auto obs = RandomObs(10000, 10, 5);
     int clipped = 0;
     for (int i = 0; i < 10000; ++i) {
       double a[3], b[3];
       p->Act(&obs[10 * i], ws, a);
-      trainer.Act(&obs[10 * i], b);
+      TrainerAction(c, &obs[10 * i], b);
       ASSERT_EQ(0, std::memcmp(a, b, sizeof(a))) << "observation " << i;
       clipped += std::fabs(a[1]) == 1.0;
     }
@@ -209,9 +219,10 @@ TEST(PolicyExport, EvalThroughThePolicyFileEqualsTheCheckpoint) {
   c.obs_norm.mean = Eigen::VectorXd::Zero(spec.obs_dim);
   c.obs_norm.var = Eigen::VectorXd::Constant(spec.obs_dim, 0.3);
   c.kind = "best";
-  const ppo::PolicyController from_checkpoint(std::make_shared<const ppo::CheckpointPolicy>(c));
+  const policies::PolicyController from_checkpoint(Policy::FromData(ppo::ToPolicyData(c, "t")));
   const policies::PolicyController from_file(
-      Policy::LoadImage(exporter::PolicyFileImage(exporter::PolicyDataFromCheckpoint(c, "t")), "t.h5"));
+      Policy::LoadImage(exporter::PolicyFileImage(exporter::PolicyDataFromCheckpoint(c, "t")),
+                        "t.h5"));
   const auto a = ppo::RunEpisodes(envs, from_checkpoint, 12345, 6);
   const auto b = ppo::RunEpisodes(envs, from_file, 12345, 6);
   ASSERT_EQ(a.size(), b.size());

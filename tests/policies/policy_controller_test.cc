@@ -13,7 +13,7 @@ TEST(PolicyController, ActsLikeThePolicyAndClonesShareWeights) {
   auto policy = Policy::FromData(RandomPolicyData(10, {64, 64}, 3, 21));
   PolicyController c(policy);
   EXPECT_EQ(c.name(), "policy");
-  std::unique_ptr<envs::Controller> clone = c.Clone();
+  std::unique_ptr<policies::Controller> clone = c.Clone();
   PolicyWorkspace ws(*policy);
   double obs[10] = {0.3, -0.2, 0.1, 0, 1, -1, 0.5, 0.25, -0.75, 2};
   double a[3], b[3], want[3];

@@ -15,9 +15,9 @@
 #include <thread>
 
 #include "common/config.h"
+#include "policies/policy_controller.h"
 #include "ppo/checkpoint.h"
 #include "ppo/evaluate.h"
-#include "ppo/policy_controller.h"
 #include "ppo/run.h"
 #include "ppo/trainer.h"
 #include "toy_env.h"
@@ -209,7 +209,7 @@ TEST(Run, ResumeThroughRunFolderMatchesOneRun) {
   EXPECT_EQ(p.kind, "best");
   EXPECT_EQ(p.obs_dim, 2);
   EXPECT_EQ(p.actor.layers.size(), 3u);
-  PolicyController pc(std::make_shared<CheckpointPolicy>(p));
+  policies::PolicyController pc(policies::Policy::FromData(ToPolicyData(p, "test")));
   double obs[2] = {0.5, 0.0}, act[1];
   pc.Act(obs, act);
   EXPECT_LT(act[0], 0.0);  // pushes towards the goal
