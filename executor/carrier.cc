@@ -10,6 +10,9 @@ namespace sa::executor {
 
 namespace {
 constexpr double kImpedance = 0.9;  // the training envs' flat impedance
+// A tracking solve that missed the 1e-5 tolerance by less than this is still followed.
+constexpr double kInexactPosM = 1e-3;
+constexpr double kInexactRotRad = 0.01;
 }
 
 Carrier::Carrier(std::shared_ptr<const World> world, double control_period_s)
@@ -23,6 +26,8 @@ Carrier::Carrier(std::shared_ptr<const World> world, double control_period_s)
   q_prev_ = q_target_;
   q_interp_.resize(n);
   ik_result_.q.resize(n);
+  tracking_options_ = world_->robot().ik_options();
+  tracking_options_.posture_gain = 0;
 }
 
 Carrier::~Carrier() {
@@ -37,7 +42,15 @@ void Carrier::Reset(const Pose& scene_pose, double settle_s) {
   std::copy(base->eq_data, base->eq_data + mjNEQDATA * base->neq, m_->eq_data);
   std::copy(base->eq_solref, base->eq_solref + mjNREF * base->neq, m_->eq_solref);
   std::copy(base->eq_solimp, base->eq_solimp + mjNIMP * base->neq, m_->eq_solimp);
+  std::copy(base->geom_solref, base->geom_solref + mjNREF * base->ngeom, m_->geom_solref);
+  std::copy(base->geom_solimp, base->geom_solimp + mjNIMP * base->ngeom, m_->geom_solimp);
+  std::copy(base->geom_friction, base->geom_friction + 3 * base->ngeom, m_->geom_friction);
+  std::copy(base->jnt_solref, base->jnt_solref + mjNREF * base->njnt, m_->jnt_solref);
+  std::copy(base->jnt_solimp, base->jnt_solimp + mjNIMP * base->njnt, m_->jnt_solimp);
   world_->PlaceScene(m_, scene_pose);
+  // The IK's restart generator restarts with the trial: results depend on the trial alone,
+  // not on which trials this thread ran before.
+  ik_.Reseed(world_->robot().ik_options().seed);
   mj_resetData(m_, d_);
   std::copy(world_->qpos_home().begin(), world_->qpos_home().end(), d_->qpos);
   q_target_ = world_->robot().home();
@@ -91,26 +104,66 @@ Vec3 Carrier::ToolTorqueWorld() const {
 
 CarryStatus Carrier::Step(const Pose& hand_target, Vec3* f_world, Vec3* tau_world) {
   const robots::Robot& robot = world_->robot();
-  CarryStatus status = CarryStatus::kOk;
+  const double dt = control_period_s();
   ++ik_counts_.tracking_solves;
-  ik_.Track(hand_target, q_target_, control_period_s(), &ik_result_);
-  if (ik_result_.status != robots::IkStatus::kConverged) {
-    // Tracking can end on the wrong elbow branch against the limits (robots/ik.h): re-solve
-    // globally from the posture seed instead of failing the task.
+  // Tracking without the posture term: a redundant arm (Fetch with its torso) would otherwise
+  // drift through its null space toward home at up to its velocity limits every step, shaking
+  // the hand; the global solves keep it.
+  ik_.set_options(tracking_options_);
+  ik_.Track(hand_target, q_target_, dt, &ik_result_);
+  ik_.set_options(world_->robot().ik_options());
+  bool ok = ik_result_.status == robots::IkStatus::kConverged;
+  if (!ok && ik_result_.pos_err_m < kInexactPosM && ik_result_.rot_err_rad < kInexactRotRad) {
+    ++ik_counts_.inexact;  // within a millimetre: keep tracking on this branch
+    ok = true;
+  }
+  if (!ok) {
+    // Tracking can run onto the other elbow branch against the limits (robots/ik.h): re-solve
+    // globally from the posture seed. The arm cannot jump, so the solution is taken only if it
+    // lies within twice the joints' velocity reach of this step; else the step is refused.
     ++ik_counts_.global_resolves;
     ik_.Solve(hand_target, robot.home(), &ik_result_);
-    if (ik_result_.status != robots::IkStatus::kConverged) {
-      ++ik_counts_.unreachable;
-      status = CarryStatus::kUnreachable;
-    }
+    ok = ik_result_.status == robots::IkStatus::kConverged;
+    for (int i = 0; ok && i < robot.dof(); ++i)
+      ok = std::fabs(ik_result_.q[i] - q_target_[i]) <= 2 * robot.joints()[i].max_velocity * dt;
+    if (!ok) ++ik_counts_.unreachable;
   }
   q_prev_ = q_target_;
-  if (status == CarryStatus::kOk) {
+  if (ok) {
     q_target_ = ik_result_.q;
     robot.Clamp(q_target_);  // IK guarantees the limits; this keeps the guarantee explicit
     target_ = hand_target;
     ik_counts_.max_pos_err_m = std::max(ik_counts_.max_pos_err_m, ik_result_.pos_err_m);
   }
+  Interpolate(f_world, tau_world);
+  return ok ? CarryStatus::kOk : CarryStatus::kUnreachable;
+}
+
+void Carrier::StepJoints(const Eigen::VectorXd& q, Vec3* f_world, Vec3* tau_world) {
+  q_prev_ = q_target_;
+  q_target_ = q;
+  world_->robot().Clamp(q_target_);
+  target_ = ik_.ToolPose(q_target_);
+  Interpolate(f_world, tau_world);
+}
+
+bool Carrier::SolveGlobal(const Pose& hand_target, Eigen::VectorXd* q) {
+  ik_.Solve(hand_target, q_target_, &ik_result_);
+  *q = ik_result_.q;
+  return ik_result_.status == robots::IkStatus::kConverged;
+}
+
+int Carrier::JointMoveSteps(const Eigen::VectorXd& q, double fraction) const {
+  const auto& joints = world_->robot().joints();
+  double steps = 1;
+  for (size_t i = 0; i < joints.size(); ++i)
+    steps = std::max(steps, std::fabs(q[static_cast<int>(i)] - q_target_[static_cast<int>(i)]) /
+                                (fraction * joints[i].max_velocity * control_period_s()));
+  return static_cast<int>(std::ceil(steps));
+}
+
+void Carrier::Interpolate(Vec3* f_world, Vec3* tau_world) {
+  // Joint targets interpolated over the substeps, as the training envs interpolate the mocap.
   Vec3 f_sum = Vec3::Zero(), tau_sum = Vec3::Zero();
   for (int k = 1; k <= substeps_; ++k) {
     const double alpha = static_cast<double>(k) / substeps_;
@@ -121,7 +174,6 @@ CarryStatus Carrier::Step(const Pose& hand_target, Vec3* f_world, Vec3* tau_worl
   }
   if (f_world) *f_world = f_sum / substeps_;
   if (tau_world) *tau_world = tau_sum / substeps_;
-  return status;
 }
 
 void Carrier::Hold(int steps, Vec3* f_world) {
@@ -170,7 +222,9 @@ void Carrier::Release(const std::string& object) {
 }
 
 void Carrier::SetCoupling(double k, double ratio, double rot_k) {
-  physics::SetWeld(m_, world_->grip_eq(), k, k * ratio, kImpedance, rot_k);
+  // Damping as trained (C = ratio x K); the weld stiffer by the arm's compliance in series.
+  physics::SetWeld(m_, world_->grip_eq(), world_->robot().execution().CouplingWeldStiffness(k),
+                   k * ratio, kImpedance, rot_k);
 }
 
 void Carrier::SetContacts(double k, double ratio, double friction) {

@@ -22,8 +22,9 @@ namespace sa::executor {
 /// IK bookkeeping of a trial.
 struct IkCounts {
   int tracking_solves = 0;   ///< control steps tracked
-  int global_resolves = 0;   ///< tracking missed the tolerance: re-solved globally from home
-  int unreachable = 0;       ///< the global re-solve failed too (the step was refused)
+  int inexact = 0;           ///< tracking missed the 1e-5 tolerance but within 1 mm / 0.01 rad
+  int global_resolves = 0;   ///< tracking missed: re-solved globally from the posture seed
+  int unreachable = 0;       ///< no solution near the current posture (the step was refused)
   double max_pos_err_m = 0;  ///< largest position error of an accepted solution
 };
 
@@ -46,6 +47,15 @@ class Carrier {
   /// One control step toward `hand_target` (world): IK for the tool site, PD + gravity
   /// compensation over the substeps. Writes the step-mean wrench on the tool (world frame).
   CarryStatus Step(const Pose& hand_target, Vec3* f_world, Vec3* tau_world);
+  /// One control step toward joint targets `q` (IK order, clamped into the limits), the
+  /// commanded hand pose becoming the tool site's pose at q.
+  void StepJoints(const Eigen::VectorXd& q, Vec3* f_world, Vec3* tau_world);
+  /// A global IK solve for `hand_target` seeded from the current joint targets (free-space
+  /// motion planning in joint space); false if it did not converge.
+  bool SolveGlobal(const Pose& hand_target, Eigen::VectorXd* q);
+  /// Control steps a joint-space move from the current targets to q needs at `fraction` of
+  /// every joint's velocity limit.
+  int JointMoveSteps(const Eigen::VectorXd& q, double fraction) const;
   /// Holds the current joint targets for `steps` control steps.
   void Hold(int steps, Vec3* f_world = nullptr);
 
@@ -78,6 +88,7 @@ class Carrier {
 
  private:
   void PhysicsStep(const Eigen::VectorXd& q_cmd);
+  void Interpolate(Vec3* f_world, Vec3* tau_world);
   Vec3 ToolForceWorld() const;
   Vec3 ToolTorqueWorld() const;
 
@@ -86,6 +97,7 @@ class Carrier {
   mjData* d_ = nullptr;
   robots::IkSolver ik_;
   robots::IkResult ik_result_;
+  robots::IkOptions tracking_options_;
   int substeps_ = 1;
   Eigen::VectorXd q_target_, q_prev_, q_interp_;
   Pose target_;

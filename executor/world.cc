@@ -148,21 +148,22 @@ void World::BindHand() {
   for (int i = 0; i < 3; ++i) eq[3 + i] = model_->site_pos[3 * site + i];
   for (int i = 0; i < 4; ++i) eq[6 + i] = model_->site_quat[4 * site + i];
   const robots::ExecutionSettings& e = robot_->execution();
-  physics::SetWeld(model_, grip_eq_, e.coupling_stiffness_n_per_m,
-                   e.coupling_stiffness_n_per_m * e.coupling_damping_ratio_s, kImpedance,
-                   e.coupling_wrist_stiffness_nm_per_rad);
+  const double k = e.CouplingWeldStiffness(e.coupling_stiffness_n_per_m);
+  physics::SetWeld(model_, grip_eq_, k, e.coupling_stiffness_n_per_m * e.coupling_damping_ratio_s,
+                   kImpedance, e.coupling_wrist_stiffness_nm_per_rad);
 }
 
 void World::ScaleJointPd() {
   // A stiff arm (well above the 5 kN/m coupling) keeps the hand dynamics of training: kp x s,
   // kv x sqrt(s) keeps the joints' damping ratio.
-  const double s = robot_->execution().pd_gain_scale;
+  const robots::ExecutionSettings& e = robot_->execution();
   for (int a : robot_actuators_) {
     if (model_->actuator_biastype[a] != mjBIAS_AFFINE) continue;
-    model_->actuator_gainprm[mjNGAIN * a] *= s;
-    model_->actuator_biasprm[mjNBIAS * a + 1] *= s;
-    model_->actuator_biasprm[mjNBIAS * a + 2] *= std::sqrt(s);
+    model_->actuator_gainprm[mjNGAIN * a] *= e.pd_gain_scale;
+    model_->actuator_biasprm[mjNBIAS * a + 1] *= e.pd_gain_scale;
+    model_->actuator_biasprm[mjNBIAS * a + 2] *= e.pd_damping_scale;
   }
+  if (e.timestep_s > 0) model_->opt.timestep = e.timestep_s;
 }
 
 void World::ComputeHome() {

@@ -108,10 +108,15 @@ class RobotLoader {
     ConfigReader h = r_.Child("hand_coupling");
     e.coupling_stiffness_n_per_m = h.Double("stiffness_n_per_m", e.coupling_stiffness_n_per_m, 1.0, 1e7);
     e.coupling_damping_ratio_s = h.Double("damping_ratio_s", e.coupling_damping_ratio_s, 0.0, 1.0);
+    e.arm_stiffness_n_per_m = h.Double("arm_stiffness_n_per_m", e.arm_stiffness_n_per_m, 0.0, 1e9);
+    if (e.arm_stiffness_n_per_m > 0 && e.arm_stiffness_n_per_m <= e.coupling_stiffness_n_per_m)
+      h.Fail("arm_stiffness_n_per_m", "must exceed stiffness_n_per_m (the arm is in series)");
     e.coupling_wrist_stiffness_nm_per_rad =
         h.Double("wrist_stiffness_nm_per_rad", e.coupling_wrist_stiffness_nm_per_rad, 0.01, 1e7);
     ConfigReader pd = r_.Child("joint_pd");
     e.pd_gain_scale = pd.Double("gain_scale", e.pd_gain_scale, 1e-3, 1e4);
+    e.pd_damping_scale = pd.Double("damping_scale", std::sqrt(e.pd_gain_scale), 1e-3, 1e4);
+    e.timestep_s = pd.Double("timestep_s", 0.0, 0.0, 0.01);
   }
 
   bool MovesTool(int joint_id) const {

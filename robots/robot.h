@@ -65,12 +65,22 @@ struct IkOptions {
 /// (the training envs' hand: 5 kN/m, C/K = 20 ms); the joint PD gains of the MJCF are scaled so
 /// the arm is much stiffer than that coupling.
 struct ExecutionSettings {
+  /// The weld stiffness that gives `k_n_per_m` at the hand in series with the arm.
+  double CouplingWeldStiffness(double k_n_per_m) const {
+    return arm_stiffness_n_per_m > k_n_per_m ? 1.0 / (1.0 / k_n_per_m - 1.0 / arm_stiffness_n_per_m)
+                                             : k_n_per_m;
+  }
   Eigen::Vector3d workspace_position{0.6, 0.0, 0.8};  ///< world frame, m
   double workspace_yaw_rad = 0;                        ///< heading of the scene's +x (its depth)
   double coupling_stiffness_n_per_m = 5000;
   double coupling_damping_ratio_s = 0.02;              ///< C/K
+  /// The arm's servo stiffness at the tool, in series with the coupling (0: rigid). The weld
+  /// is set stiffer so that the series, what the hand meets, has coupling_stiffness_n_per_m.
+  double arm_stiffness_n_per_m = 0;
   double coupling_wrist_stiffness_nm_per_rad = 1250;
-  double pd_gain_scale = 1;  ///< kp x scale, kv x sqrt(scale) for every PD actuator of the robot
+  double pd_gain_scale = 1;     ///< kp x this for every PD actuator of the robot
+  double pd_damping_scale = 1;  ///< kv x this (default sqrt(gain_scale): the same damping ratio)
+  double timestep_s = 0;        ///< physics step of the executor (0: the MJCF's)
 };
 
 /// Changes to a config applied at load time (CLI switches such as "lock the torso").

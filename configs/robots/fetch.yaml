@@ -43,8 +43,10 @@ workspace:
   position: [0.75, 0.0, 0.80]   # world frame: the scene's `work` site is placed here
   yaw_deg: 0                    # the scene's depth (+x) points along the robot's +x
 hand_coupling:                  # the training envs' compliant hand (5 kN/m, C/K = 20 ms)
-  stiffness_n_per_m: 5000
+  stiffness_n_per_m: 5000       # what the hand meets: the weld in series with the arm's servo
+  arm_stiffness_n_per_m: 50000  # the servo at the tool, x25 gains: 28-190 kN/m by direction (press test)
   damping_ratio_s: 0.02
   wrist_stiffness_nm_per_rad: 1250
 joint_pd:
-  gain_scale: 50                # MJCF kp x 50, kv x sqrt(50): the arm 9-10x stiffer than the coupling
+  gain_scale: 25                # MJCF kp x 25, kv x 5 (same damping ratio)
+  timestep_s: 0.001             # the stiff servo needs 1 ms (at 2 ms the explicit kv rings, docs/executor.md)

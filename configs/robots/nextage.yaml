@@ -45,11 +45,13 @@ ik:
 # The executor (docs/executor.md): where this robot works comfortably, how the hand hangs from
 # the tool site's body, and how stiff the joint PD is.
 workspace:
-  position: [0.45, -0.25, 1.00]  # world frame: the scene's `work` site is placed here
+  position: [0.55, -0.30, 1.00]  # world frame: the scene's `work` site is placed here
   yaw_deg: 0
 hand_coupling:
-  stiffness_n_per_m: 5000
+  stiffness_n_per_m: 5000       # what the hand meets: the weld in series with the arm's servo
+  arm_stiffness_n_per_m: 50000  # the servo at the tool, x25 gains: 28-190 kN/m by direction (press test)
   damping_ratio_s: 0.02
   wrist_stiffness_nm_per_rad: 1250
 joint_pd:
-  gain_scale: 100               # MJCF kp x 100, kv x 10: the arm about 10x stiffer than the coupling
+  gain_scale: 25                # MJCF kp x 25, kv x 5 (same damping ratio)
+  timestep_s: 0.001             # the stiff servo needs 1 ms (at 2 ms the explicit kv rings, docs/executor.md)

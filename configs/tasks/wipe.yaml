@@ -1,34 +1,42 @@
-# Wipe a whiteboard with an eraser (paper section 4.3: place, wipe, pick).
-# Coordinates are the scene frame's: the scene file's world coordinates, with the scene's `work`
-# site at the origin (the centre of the marked strip on the board face, which lies in the plane
-# x = 0 and faces -x, toward the robot). The executor places the scene so that `work` sits at the
-# robot's workspace point; the robot stands near the origin facing +x. Provisional numbers: the
-# executor's engineer may adjust them to the scene.
-#
-# Positions are those of the grasp point (the eraser's `grasp` site, which the hand holds); the
-# eraser's pad face is 0.045 m in front of it (+x), so the pad touches the board (x = 0) when the
-# grasp point is at x = -0.045.
+# Wipe a strip of the whiteboard with the eraser (paper section 4.3: PC1-PC1, the wipe at f_c).
+# Coordinates are the scene frame's (models/scenes/whiteboard.xml: the `work` site at the origin,
+# the centre of the marked strip on the board face x = 0, which faces the robot at -x). Positions
+# are the grasp point's (the eraser's `grasp` site); its pad face is 0.045 m ahead (+x) of it.
 name: wipe
-description: take the eraser from the ledge, press it on the board, wipe 30 cm to the left, lift it off, let go
+description: take the eraser from the ledge, press it on the board, wipe the strip, lift it off, put it back
 scene: ../../models/scenes/whiteboard.xml
 tasks:
   - skill: grasp
     object: eraser
-    approach_direction: [1, 0, 0]
+    approach_direction: [1, 0, 0]        # the hand reaches forward to the eraser's back half
     object_upright_direction: [0, 0, 1]
     end_position: [-0.05, 0, -0.25]      # the eraser rests on a ledge below the board
-  - skill: place                         # NC-PC-a: bring the eraser onto the board face
+  - skill: pick                          # PC-NC-a: lift it off the ledge
+    detach_direction: [0, 0, 1]
+    start_position: inherit
+    end_position: [-0.05, 0, -0.22]
+  - skill: bring                         # NC-NC: in front of the strip's right end, pad 3 cm off the board
+    start_position: inherit
+    end_position: [-0.075, -0.15, 0]
+  - skill: place                         # NC-PC-a: onto the board face until the contact force says so
     attach_direction: [1, 0, 0]
     start_position: inherit
-    end_position: [-0.045, -0.15, 0]     # pad on the board at the strip's right end (y = -0.15)
-  - skill: wipe                          # PC1-PC1: ends at start + 0.30 * wipe_direction (y = 0.15)
+    end_position: [-0.045, -0.15, 0]
+  - skill: wipe                          # PC1-PC1: along the strip at f_c
     surface_normal: [-1, 0, 0]           # out of the board, toward the hand
     wipe_direction: [0, 1, 0]
     wipe_length_m: 0.30
     target_force_n: 10
     start_position: inherit
-  - skill: pick                          # PC-NC-a: lift the eraser off the board
+  - skill: pick                          # PC-NC-a: lift the pad off the board
     detach_direction: [-1, 0, 0]
     start_position: inherit
-    end_position: [-0.095, 0.15, 0]      # the pad 5 cm off the board
+    end_position: [-0.075, 0.15, 0]
+  - skill: bring                         # NC-NC: back above the ledge
+    start_position: inherit
+    end_position: [-0.05, 0, -0.23]
+  - skill: place                         # NC-PC-a: down onto the ledge
+    attach_direction: [0, 0, -1]
+    start_position: inherit
+    end_position: [-0.05, 0, -0.25]
   - skill: release

@@ -49,7 +49,7 @@
 
       <body name="drawer" pos="0 0 0">
         <joint name="drawer_slide" type="slide" axis="1 0 0" limited="true" range="-0.30 0"
-               damping="5" frictionloss="1"/>
+               damping="2" frictionloss="0.5"/>
         <inertial pos="0.15693 0 -0.03225" mass="2"
                   fullinertia="0.05603 0.04793 0.08168 0 0.00523 0"/>
         <site name="handle" pos="0 0 0" size="0.008" rgba="0.1 0.8 0.2 0.6"/>

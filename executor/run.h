@@ -1,0 +1,169 @@
+// Running a task model on a robot (issue 10, section 5): each task's skill agent steps until its
+// termination from the skill library (goal, penalty) or a time-out, reporting a status per step;
+// the sequence stops at the first failure. Terminal variants reuse the trained policy of their
+// base skill with their own termination (OP-PR and PR-OP with PR-PR's, OR-RV with RV-RV's, paper
+// section 4.3).
+//
+// The agent's frame: a policy sees world-frame vectors in training, with the demonstrated
+// direction near the training scene's nominal axis (PR-PR +x, RV-RV hinge +z with the handle on
+// +x, PC1-PC1 normal +z). On a robot the demonstrated direction points anywhere, so each skill
+// runs in a frame built from its demonstrated parameters that maps them onto that nominal axis;
+// the agent (skills/agent.h) observes and decodes in it, the executor rotates forces in and
+// hand targets out. Gravity is removed from the wrist F/T as the paper does (section 4.3): the
+// reading at the start of a skill is its zero, except after a skill that ended pressing into a
+// contact (its S transition M>D: the bias of the free-space start carries over).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/json.h"
+#include "executor/task_model.h"
+#include "executor/world.h"
+#include "policies/controller.h"
+#include "skills/agent.h"
+
+namespace sa::executor {
+
+using Range = std::pair<double, double>;
+
+/// A trained skill's agent as the executor runs it: its agent config, its controller (a policy,
+/// the classical baseline or open loop: the same interface), and the physics and thresholds of
+/// its training env the executor reproduces.
+struct SkillAgent {
+  std::string base_skill;  ///< "PR-PR", "RV-RV" or "PC1-PC1"
+  skills::AgentConfig agent;
+  std::shared_ptr<const policies::Controller> controller;  ///< cloned per trial
+  double control_period_s = 0.05;
+  // The hand coupling it was trained with (weld to the mocap target in training).
+  double coupling_stiffness_n_per_m = 5000, coupling_damping_ratio_s = 0.02,
+         wrist_stiffness_nm_per_rad = 1250;
+  // Contact spring-damper ranges of its training env (drawn per trial), per contact point.
+  Range contact_stiffness_n_per_m{20000, 20000};
+  double contact_damping_ratio_s = 0.002;
+  Range friction{0.3, 0.3};
+  double delta_zero_n = 0.5, variant_delta_zero_n = 3.0, delta_collision_n = 20,
+         safety_stop_n = 400;
+  double max_error_deg = 15;  ///< the demonstration errors it was trained for
+};
+
+/// The agents of the three contact skills.
+struct AgentSet {
+  std::string kind;  ///< "policy", "classical" or "open-loop"
+  std::vector<SkillAgent> agents;
+  /// The agent for a task's skill (its base skill); nullptr when none.
+  const SkillAgent* For(const std::string& skill) const;
+};
+
+/// The base skill whose trained agent runs `skill` ("OP-PR" -> "PR-PR"; "" for non-RL skills).
+std::string BaseSkillOf(const std::string& skill);
+
+struct RunOptions {
+  int trials = 1;
+  uint64_t seed = 1;
+  int threads = 1;
+  /// Demonstration error: each task's directions are rotated by an angle uniform in
+  /// [0, error_scale x its agent's trained max_error_deg] (or exactly fixed_error_deg if >= 0).
+  double error_scale = 1.0;
+  double fixed_error_deg = -1;
+  double placement_offset_m = 0.02;  ///< scene placed off its nominal pose by up to this (x, y)
+  double placement_yaw_deg = 2.0;    ///< ... and turned by up to this about z
+  bool randomize = true;             ///< false: the nominal trial (no errors, mid parameters)
+  int record_trials = 0;             ///< record step traces of the first N trials
+};
+
+/// One control step of a task, as a report plots it.
+struct TaskStep {
+  double time_s = 0;
+  double f_world[3] = {0, 0, 0};   ///< wrist force minus the skill's bias, world frame, N
+  double dir_est[3] = {0, 0, 0};   ///< the agent's direction estimate (c_t or n), world frame
+  double hand_pos[3] = {0, 0, 0};  ///< tool position, world frame
+  double scene_value = 0;          ///< the grasped object's joint (m or rad) or the wipe's F-u
+  std::vector<double> q;           ///< robot IK joints
+  std::string status;              ///< "running", "succeeded" or "failed: <reason>"
+};
+
+struct TaskOutcome {
+  int index = 0;
+  std::string skill, written, where;
+  bool success = false;
+  std::string failure;  ///< the library's penalty text, "IK unreachable", "time-out", ...
+  int steps = 0;
+  double duration_s = 0;
+  // Force figures of contact skills (NaN elsewhere): mean and peak |f| (PR-PR and RV-RV families),
+  // normal-force RMSE about f_c and after the first 20 steps (PC1-PC1).
+  double mean_abs_force_n = std::numeric_limits<double>::quiet_NaN();
+  double peak_force_n = std::numeric_limits<double>::quiet_NaN();
+  double force_rmse_n = std::numeric_limits<double>::quiet_NaN();
+  double settled_rmse_n = std::numeric_limits<double>::quiet_NaN();
+  double final_dir_error_deg = std::numeric_limits<double>::quiet_NaN();
+  double error_angle_deg = 0;  ///< the demonstration error drawn for this task
+  /// What the scene says: the grasped object's joint travel (m or deg) or the strip coverage.
+  double scene_measure = std::numeric_limits<double>::quiet_NaN();
+  std::vector<TaskStep> trace;
+};
+
+struct TrialOutcome {
+  int trial = 0;
+  bool success = false;
+  int failed_task = -1;
+  std::string failure;
+  std::vector<TaskOutcome> tasks;
+  int ik_tracking_solves = 0, ik_global_resolves = 0, ik_unreachable = 0;
+  double sim_time_s = 0, wall_time_s = 0;
+};
+
+struct RunResult {
+  std::string task_model, robot, agents;
+  RunOptions options;
+  std::vector<TrialOutcome> trials;
+  double wall_time_s = 0;
+};
+
+/// Runs the task model's trials (trial k drawn from (seed, k) alone: identical for every agent
+/// kind and thread count). `world` must declare every grasped object.
+RunResult RunTasks(const std::shared_ptr<const World>& world, const TaskModel& model,
+                   const AgentSet& agents, const RunOptions& options);
+
+/// The objects a task model grasps (the World must declare them).
+std::vector<std::string> GraspedObjects(const TaskModel& model);
+
+/// Per task of the model, over the trials that reached it.
+struct TaskSummary {
+  int index = 0;
+  std::string skill, written;
+  int reached = 0, succeeded = 0;
+  std::map<std::string, int> failures;
+  double mean_abs_force_n = std::numeric_limits<double>::quiet_NaN();  ///< mean over trials
+  double max_peak_force_n = std::numeric_limits<double>::quiet_NaN();
+  double force_rmse_n = std::numeric_limits<double>::quiet_NaN();      ///< pooled over trials
+  double settled_rmse_n = std::numeric_limits<double>::quiet_NaN();
+  double final_dir_error_deg = std::numeric_limits<double>::quiet_NaN();
+  double scene_measure_mean = std::numeric_limits<double>::quiet_NaN();
+  double success_rate() const { return reached ? static_cast<double>(succeeded) / reached : 0.0; }
+};
+std::vector<TaskSummary> SummariseTasks(const RunResult& result);
+
+/// A failure reason without its measured values (summaries count kinds of failure).
+std::string FailureKind(const std::string& failure);
+
+/// Totals over the trials.
+struct RunSummary {
+  double success_rate = 0;
+  std::map<std::string, int> failures;  ///< the first failure of each failed trial
+  int ik_tracking_solves = 0, ik_global_resolves = 0, ik_unreachable = 0;
+  double sim_time_s = 0, trial_wall_time_s = 0;
+  double real_time_factor() const { return trial_wall_time_s > 0 ? sim_time_s / trial_wall_time_s : 0; }
+};
+RunSummary Summarise(const RunResult& result);
+
+/// success_rate (as eval's JSON names it), per-task success rates and failure reasons, force
+/// figures, IK counts, speed.
+Json RunJson(const RunResult& result);
+
+}  // namespace sa::executor
