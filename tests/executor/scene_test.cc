@@ -291,8 +291,8 @@ TEST(Scenes, DrawerStopIsTheJointLimitAtZero) {
   EXPECT_TRUE(m->jnt_limited[j]);
   EXPECT_EQ(m->jnt_range[2 * j + 1], 0.0);
   EXPECT_NEAR(m->jnt_range[2 * j], -0.30, 1e-12);
-  EXPECT_EQ(m->dof_damping[m->jnt_dofadr[j]], 5.0);
-  EXPECT_EQ(m->dof_frictionloss[m->jnt_dofadr[j]], 1.0);
+  EXPECT_EQ(m->dof_damping[m->jnt_dofadr[j]], 2.0);
+  EXPECT_EQ(m->dof_frictionloss[m->jnt_dofadr[j]], 0.5);
   DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
   const int handle = Id(m.get(), mjOBJ_SITE, "handle");

@@ -470,12 +470,15 @@ TEST(TaskModel, ShippedConfigsLoad) {
   EXPECT_LT(door.end_position.x(), door.start_position.x());
 
   const TaskModel w = LoadTaskModel(src + "/configs/tasks/wipe.yaml");
-  ASSERT_EQ(w.tasks.size(), 5u);
-  EXPECT_EQ(w.tasks[1].skill, "NC-PC-a");
-  EXPECT_EQ(w.tasks[2].skill, "PC1-PC1");
-  EXPECT_EQ(w.tasks[3].skill, "PC-NC-a");
-  EXPECT_TRUE(w.tasks[3].start_position.isApprox(Eigen::Vector3d(-0.045, 0.15, 0)));
-  EXPECT_EQ(w.tasks[2].object, "eraser");
+  ASSERT_EQ(w.tasks.size(), 9u);
+  EXPECT_EQ(w.tasks[1].skill, "PC-NC-a");  // off the ledge
+  EXPECT_EQ(w.tasks[2].skill, "NC-NC");
+  EXPECT_EQ(w.tasks[3].skill, "NC-PC-a");  // onto the board
+  EXPECT_EQ(w.tasks[4].skill, "PC1-PC1");
+  EXPECT_EQ(w.tasks[5].skill, "PC-NC-a");
+  // The pick after the wipe starts where the wipe's derived end lies: 0.30 m along +y.
+  EXPECT_TRUE(w.tasks[5].start_position.isApprox(Eigen::Vector3d(-0.045, 0.15, 0)));
+  EXPECT_EQ(w.tasks[4].object, "eraser");
 }
 
 std::string ReadText(const std::string& path) {
