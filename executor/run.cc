@@ -756,7 +756,17 @@ RunResult RunTasks(const std::shared_ptr<const World>& world, const TaskModel& m
 #endif
     for (int k = 0; k < opt.trials; ++k) {
       const auto s0 = std::chrono::steady_clock::now();
-      res.trials[k] = runner.Run(k, k < opt.record_trials);
+      const bool record = k < opt.record_trials;
+      if (record && opt.on_physics_step) {
+        int step = 0;
+        const double dt = carrier.model()->opt.timestep;
+        carrier.set_substep_hook([&opt, k, &step, dt](const mjModel* m, const mjData* d) {
+          opt.on_physics_step(k, ++step * dt, m, d);
+        });
+      } else {
+        carrier.set_substep_hook(nullptr);
+      }
+      res.trials[k] = runner.Run(k, record);
       res.trials[k].wall_time_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     }

@@ -15,12 +15,15 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <mujoco/mujoco.h>
 
 #include "common/json.h"
 #include "executor/task_model.h"
@@ -75,6 +78,9 @@ struct RunOptions {
   double placement_yaw_deg = 2.0;    ///< ... and turned by up to this about z
   bool randomize = true;             ///< false: the nominal trial (no errors, mid parameters)
   int record_trials = 0;             ///< record step traces of the first N trials
+  /// Called after every physics step of the recorded trials (rendering a video), with the
+  /// trial index and the simulated time; may be empty. Runs on the trial's thread.
+  std::function<void(int trial, double time_s, const mjModel*, const mjData*)> on_physics_step;
 };
 
 /// One control step of a task, as a report plots it.
