@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <set>
 
 #include "cli/eval_common.h"
 #include "cli/run_common.h"
+#include "cli/video_common.h"
 #include "cli/verb.h"
 #include "common/config.h"
 #include "common/json.h"
@@ -34,7 +36,7 @@ struct RunArgs {
   double error_scale = 1.0;
   double error_deg = -1;
   bool nominal = false;
-  std::string json, report;
+  std::string json, report, video;
 };
 
 std::string FileStem(const std::string& base_skill) {
@@ -63,6 +65,10 @@ executor::SkillAgent MakeSkillAgent(const std::string& base, const RunArgs& a) {
   s.delta_collision_n = env.common.delta_collision_n;
   s.safety_stop_n = env.common.safety_stop_n;
   s.max_error_deg = env.common.max_error_deg;
+  // The grasp weld at the drawn contact stiffness, as RV-RV's training grasp (a stiffer grasp,
+  // 100 kN/m, standing in for PR-PR's peg and PC1-PC1's pad being part of the tool, made the
+  // hand-object chain ring at 1 ms: drawer classical 0.0, wipe policy 0.15).
+  s.grasp_stiffness_n_per_m = 0;
   if (a.agents == "policy") {
     const std::string path = a.policies_dir + "/" + FileStem(base) + ".h5";
     auto policy = policies::Policy::Load(path);
@@ -117,6 +123,9 @@ void Run(const RunArgs& a_in) {
     throw InputError("--agents: '" + a.agents + "' (choose policy, classical or open-loop)");
   if (!(a.error_scale >= 0) || !std::isfinite(a.error_scale))
     throw InputError("--error-scale: must be a finite number >= 0");
+  if (!a.video.empty() && !VideoSupported())
+    throw InputError("--video: skillagent was built without rendering (configure with "
+                     "libglfw3-dev and liblodepng-dev installed: scripts/setup.sh)");
   if (a.policies_dir.empty()) a.policies_dir = SourceDir() + "/models/policies";
   if (a.envs_dir.empty()) a.envs_dir = SourceDir() + "/configs/envs";
   const executor::TaskModel model = executor::LoadTaskModel(a.task);
@@ -136,14 +145,36 @@ void Run(const RunArgs& a_in) {
   opt.error_scale = a.error_scale;
   opt.fixed_error_deg = a.error_deg;
   opt.randomize = !a.nominal;
-  opt.record_trials = a.report.empty() ? 0 : 1;
+  opt.record_trials = a.report.empty() && a.video.empty() ? 0 : 1;
+  // The video: trial 0's states recorded on its thread, rendered here after the run. Its key
+  // frames go to the report's frames/ or next to the MP4 (F_frames/).
+  std::unique_ptr<VideoRecorder> video;
+  if (!a.video.empty()) {
+    VideoOptions vo;
+    vo.mp4 = a.video;
+    vo.frames_dir = a.report.empty()
+                        ? (std::filesystem::path(a.video).replace_extension().string() + "_frames")
+                        : (std::filesystem::path(a.report) / "frames").string();
+    video = std::make_unique<VideoRecorder>(world, vo);
+    opt.on_physics_step = video->Hook();
+  }
   std::fprintf(stderr, "run: %s on %s, %s agents, %d trials, seed %lld, %d threads\n",
                a.task.c_str(), robot->name().c_str(), a.agents.c_str(), a.trials,
                static_cast<long long>(a.seed), a.threads);
   const executor::RunResult res = executor::RunTasks(world, model, agents, opt);
   PrintTable(res);
   if (!a.json.empty()) WriteJson(a.json, executor::RunJson(res));
-  if (!a.report.empty()) WriteRunReport(a.report, a.task, a.robot, res);
+  if (video && !res.trials.empty()) video->Write(res.trials[0]);
+  if (!a.report.empty()) {
+    RunReportInputs in;
+    in.task_path = a.task;
+    in.robot_path = a.robot;
+    in.model = &model;
+    in.agents = &agents;
+    for (const auto& j : robot->joints()) in.ik_joints.push_back(j.name);
+    in.video_path = a.video;
+    WriteRunReport(a.report, res, in);
+  }
 }
 
 void SetupRun(CLI::App& app) {
@@ -168,6 +199,9 @@ void SetupRun(CLI::App& app) {
                 "No randomisation: the demonstration exact, the scene where it should be");
   cmd->add_option("--json", args->json, "Write the results as JSON to FILE ('-' for stdout)");
   cmd->add_option("--report", args->report, "Write an HTML report of trial 0 and the summary to DIR");
+  cmd->add_option("--video", args->video,
+                  "Render trial 0 to an MP4 (ffmpeg; headless: xvfb-run -a skillagent run ...); "
+                  "key frames as PNG in the report's frames/ or in F_frames/");
   cmd->callback([args] { Run(*args); });
 }
 

@@ -227,7 +227,8 @@ void Carrier::SetCoupling(double k, double ratio, double rot_k) {
                    k * ratio, kImpedance, rot_k);
 }
 
-void Carrier::SetContacts(double k, double ratio, double friction) {
+void Carrier::SetContacts(double k, double ratio, double friction, double grasp_k) {
+  if (grasp_k <= 0) grasp_k = k;
   const int scene = world_->scene_body();
   for (int g = 0; g < m_->ngeom; ++g) {
     if (!(m_->geom_contype[g] & 2)) continue;
@@ -238,11 +239,10 @@ void Carrier::SetContacts(double k, double ratio, double friction) {
     if (!in_scene) continue;
     physics::SetGeomContact(m_, g, world_->tool_body(), k, k * ratio, kImpedance, friction);
   }
-  // Attach welds: the grasp is as stiff as a contact (training RV-RV: weld at the contact
-  // stiffness, rotational k/4).
+  // Attach welds (rotational stiffness k/4, as training RV-RV's grasp weld).
   for (int eq = 0; eq < m_->neq; ++eq)
     if (eq != world_->grip_eq() && m_->eq_type[eq] == mjEQ_WELD)
-      physics::SetWeld(m_, eq, k, k * ratio, kImpedance, k / 4);
+      physics::SetWeld(m_, eq, grasp_k, grasp_k * ratio, kImpedance, grasp_k / 4);
   for (int j = 0; j < m_->njnt; ++j) {
     if (!m_->jnt_limited[j] || m_->jnt_type[j] != mjJNT_SLIDE) continue;
     int b = m_->jnt_bodyid[j];

@@ -68,9 +68,11 @@ class Carrier {
   void Release(const std::string& object);
   /// The coupling weld's stiffness (translational N/m, damping C/K s, rotational N m/rad).
   void SetCoupling(double k_n_per_m, double damping_ratio_s, double rot_k_nm_per_rad);
-  /// Contact spring-damper and friction of every collidable scene geom and of attached objects'
-  /// geoms (per contact point), and the stop stiffness of limited scene slide joints.
-  void SetContacts(double k_n_per_m, double damping_ratio_s, double friction);
+  /// Contact spring-damper and friction of every collidable scene geom (per contact point) and
+  /// the stop stiffness of limited scene slide joints; the grasp welds get `grasp_k_n_per_m`
+  /// (<= 0: the contact stiffness).
+  void SetContacts(double k_n_per_m, double damping_ratio_s, double friction,
+                   double grasp_k_n_per_m = 0);
 
   const IkCounts& ik_counts() const { return ik_counts_; }
   const Eigen::VectorXd& q_target() const { return q_target_; }

@@ -32,6 +32,11 @@ constexpr int kTimeoutMarginSteps = 30;
 constexpr double kApproachOvershootM = 0.05;
 // Largest turn of the commanded hand orientation per control step of a contact skill.
 constexpr double kMaxTurnPerStepRad = 0.01;
+// NC-PC-a: the last stretch before the demonstrated contact is crept at 1 mm per step (20 mm/s),
+// so the first step into a stiff contact adds a few newtons, not 10-20 N (PC1-PC1 trained from
+// 1-4 N of initial force).
+constexpr double kContactStepM = 0.001;
+constexpr double kContactExpectedWithinM = 0.02;
 // Free-space moves longer or with a larger turn than this go through joint space.
 constexpr double kLongMoveM = 0.15;
 constexpr double kLongTurnRad = 0.3;
@@ -285,7 +290,7 @@ class TrialRunner {
     const double k = opt_.randomize ? rng_->Uniform(agent->contact_stiffness_n_per_m)
                                     : mid(agent->contact_stiffness_n_per_m);
     const double mu = opt_.randomize ? rng_->Uniform(agent->friction) : mid(agent->friction);
-    c_.SetContacts(k, agent->contact_damping_ratio_s, mu);
+    c_.SetContacts(k, agent->contact_damping_ratio_s, mu, agent->grasp_stiffness_n_per_m);
   }
 
   void Grasp(const Task& task, TaskOutcome* out) {
@@ -304,7 +309,6 @@ class TrialRunner {
     time_s_ += 6 * c_.control_period_s();
     c_.Attach(task.object);
     held_ = task.object;
-    approach_ = approach;
     object_joint_ = ObjectJoint(task.object);
     c_.Hold(4);
     time_s_ += 4 * c_.control_period_s();
@@ -315,8 +319,10 @@ class TrialRunner {
   void Release(const Task& task, TaskOutcome* out) {
     c_.Release(held_);
     held_.clear();
+    // By default the hand backs off along its own approach axis as it is now (a door turned the
+    // hand with it: the grasp's original approach would pull it sideways).
     const Vec3 dir = task.defaulted.count("withdraw_direction")
-                         ? Vec3(-approach_)
+                         ? Vec3(-(c_.hand_target().quat * Vec3::UnitZ()))
                          : Vec3(nominal_.quat * task.withdraw_direction);
     Pose goal = c_.hand_target();
     goal.pos += task.withdraw_distance_m * dir.normalized();
@@ -328,8 +334,10 @@ class TrialRunner {
 
   /// Steps along `dir` (world) at the step speed with the 3-step ramp until the library's
   /// termination of `skill` holds (goal `goal_m` along dir), or `limit_m` is passed.
+  /// `slow_from_m`: from this commanded distance on, creep at kContactStepM per step (a contact
+  /// is expected there: the step into it must not overshoot delta-zero by much).
   void LinearSkill(const std::string& skill, const Vec3& dir, double goal_m, double limit_m,
-                   TaskOutcome* out) {
+                   double slow_from_m, TaskOutcome* out) {
     ReadBias();
     const skills::RewardProgram program = skills::CompileSkill(skill);
     skills::Thresholds th;
@@ -341,7 +349,8 @@ class TrialRunner {
     Pose target = c_.hand_target();
     double commanded = 0;
     for (int k = 0;; ++k) {
-      const double len = skills::StepLength(steps, k);
+      const double len =
+          commanded >= slow_from_m ? kContactStepM : skills::StepLength(steps, k);
       commanded += len;
       target.pos += len * dir;
       Vec3 f;
@@ -371,7 +380,8 @@ class TrialRunner {
     // force decides (F-s > delta-zero), the demonstrated end carries an error.
     const Vec3 dir = (nominal_.quat * task.attach_direction).normalized();
     const double dist = (task.end_position - task.start_position).dot(task.attach_direction);
-    LinearSkill("NC-PC-a", dir, dist, std::max(0.0, dist) + kApproachOvershootM, out);
+    LinearSkill("NC-PC-a", dir, dist, std::max(0.0, dist) + kApproachOvershootM,
+                dist - kContactExpectedWithinM, out);
   }
 
   void Detach(const Task& task, TaskOutcome* out) {
@@ -379,7 +389,7 @@ class TrialRunner {
     // demonstrated distance is covered.
     const Vec3 dir = (nominal_.quat * task.detach_direction).normalized();
     const double dist = (task.end_position - task.start_position).dot(task.detach_direction);
-    LinearSkill("PC-NC-a", dir, dist, dist + 0.02, out);
+    LinearSkill("PC-NC-a", dir, dist, dist + 0.02, /*slow_from_m=*/1e9, out);
   }
 
   void Bring(const Task& task, TaskOutcome* out) {
@@ -702,7 +712,6 @@ class TrialRunner {
   Pose nominal_, actual_;
   double time_s_ = 0;
   std::string held_;
-  Vec3 approach_ = Vec3::UnitX();
   int object_joint_ = -1;
   Vec3 bias_ = Vec3::Zero();
   bool bias_valid_ = false;

@@ -40,7 +40,7 @@ ik:
 # The executor (docs/executor.md): where this robot works comfortably, how the hand hangs from
 # the tool site's body, and how stiff the joint PD is.
 workspace:
-  position: [0.75, 0.0, 0.80]   # world frame: the scene's `work` site is placed here
+  position: [0.85, -0.10, 0.80] # world frame: the scene's `work` site is placed here
   yaw_deg: 0                    # the scene's depth (+x) points along the robot's +x
 hand_coupling:                  # the training envs' compliant hand (5 kN/m, C/K = 20 ms)
   stiffness_n_per_m: 5000       # what the hand meets: the weld in series with the arm's servo

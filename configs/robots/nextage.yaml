@@ -45,7 +45,7 @@ ik:
 # The executor (docs/executor.md): where this robot works comfortably, how the hand hangs from
 # the tool site's body, and how stiff the joint PD is.
 workspace:
-  position: [0.55, -0.30, 1.00]  # world frame: the scene's `work` site is placed here
+  position: [0.50, -0.30, 1.10]  # world frame: the scene's `work` site is placed here
   yaw_deg: 0
 hand_coupling:
   stiffness_n_per_m: 5000       # what the hand meets: the weld in series with the arm's servo
