@@ -106,7 +106,7 @@ CarryStatus Carrier::Step(const Pose& hand_target, Vec3* f_world, Vec3* tau_worl
   const robots::Robot& robot = world_->robot();
   const double dt = control_period_s();
   ++ik_counts_.tracking_solves;
-  // Tracking without the posture term: a redundant arm (Fetch with its torso) would otherwise
+  // Tracking without the posture term: a redundant arm (e.g. with a torso lift) would otherwise
   // drift through its null space toward home at up to its velocity limits every step, shaking
   // the hand; the global solves keep it.
   ik_.set_options(tracking_options_);

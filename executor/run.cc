@@ -504,7 +504,7 @@ class TrialRunner {
       commanded_travel += move.step_m;
       Pose target{frame.ToWorld(move.p_to), frame.QuatToWorld(move.q_to)};
       // The arm turns the flange toward the agent's commanded orientation at a bounded rate: a
-      // turn about the grasp centre swings the arm's links (Nextage's flange sits 0.2 m behind
+      // turn about the grasp centre swings the arm's links (a flange may sit 0.2 m behind
       // it) and a step turn shook the hand; the soft wrist of the turning skills absorbs the lag.
       const Quat q_prev = c_.hand_target().quat;
       const double turn = q_prev.angularDistance(target.quat);

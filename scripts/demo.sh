@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job: build, train the three contact skills (PR-PR, RV-RV, PC1-PC1) with their default
 # configs, export each policy to an HDF5 policy file, evaluate it through the inference runtime
-# beside the open-loop and classical baselines on the same 500 episodes, and write the reports.
+# beside the open-loop and classical baselines on the same 500 episodes, write the reports; then
+# run the task models (drawer, fridge door, wipe) with the trained policies on the simulated
+# Fetch and Nextage (the same task files on both) and write their reports and videos.
 #   scripts/demo.sh [OUT_DIR]        (default out/demo; runs go to runs/demo/)
 # A finished run (runs/demo/<skill>/summary.json) is reused; delete it to train again.
 set -euo pipefail
@@ -34,6 +36,30 @@ for skill in pr_pr rv_rv pc1_pc1; do
       --report "$out/$skill"
 done
 
+# The skill agents on the robots: the same task files on both robots, the policies just trained.
+trials=${TRIALS:-20}
+runs_html=""
+video_ok=0
+if "$sa" run --help 2>/dev/null | grep -q -- "--video" && command -v xvfb-run >/dev/null &&
+   command -v ffmpeg >/dev/null; then
+  video_ok=1
+fi
+for task in drawer open_fridge wipe; do
+  for robot in fetch nextage; do
+    dir=$out/run_${task}_$robot
+    echo "== run $task on $robot: $trials trials, policy agents" >&2
+    args=(run --task "configs/tasks/$task.yaml" --robot "configs/robots/$robot.yaml"
+          --policies "$out/policies" --trials "$trials" --seed 1 --threads "$threads"
+          --json "$dir.json" --report "$dir")
+    if [ "$video_ok" = 1 ]; then
+      xvfb-run -a "$sa" "${args[@]}" --video "$dir/${task}_$robot.mp4" || echo "run $task $robot: failed" >&2
+    else
+      "$sa" "${args[@]}" || echo "run $task $robot: failed" >&2
+    fi
+    runs_html+="<li><a href=\"run_${task}_$robot/index.html\">$task on $robot</a></li>"
+  done
+done
+
 cat > "$out/index.html" <<HTML
 <!doctype html><html><head><meta charset="utf-8"><title>SkillAgents demo</title></head><body>
 <h1>SkillAgents demo</h1>
@@ -41,6 +67,8 @@ cat > "$out/index.html" <<HTML
 <li><a href="pr_pr/index.html">PR-PR (peg in channel / drawer)</a></li>
 <li><a href="rv_rv/index.html">RV-RV (door)</a></li>
 <li><a href="pc1_pc1/index.html">PC1-PC1 (wipe)</a></li>
-</ul></body></html>
+</ul>
+<h2>Task models on the robots (skillagent run)</h2>
+<ul>$runs_html</ul></body></html>
 HTML
 echo "demo: reports in $out/index.html, policy files in $out/policies/" >&2
