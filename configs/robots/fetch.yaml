@@ -1,4 +1,4 @@
-# Fetch robot adapter: the arm that carries the hand. Facts: shared/robots/fetch_kinematics.yaml
+# Fetch robot adapter: the arm that carries the hand. Facts: data/robots/fetch_kinematics.yaml
 # (fetch.urdf). Velocity limits are the URDF's. Lock the torso with `locked: true` below or
 # `--lock torso_lift_joint` on the command line (the TRAC-IK reference table is torso fixed).
 name: fetch

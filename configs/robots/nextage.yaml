@@ -1,5 +1,5 @@
 # NEXTAGE OPEN robot adapter: the right arm carries the hand, the left arm is parked at the init
-# pose (`posture` below). Facts: shared/robots/nextage_kinematics.yaml. Velocity limits are
+# pose (`posture` below). Facts: data/robots/nextage_kinematics.yaml. Velocity limits are
 # the real VRML (hrpsys) uvlimit values; the URDF's 0.5 rad/s are placeholders. Add the waist
 # with `locked: false` below or `--unlock CHEST_JOINT0` on the command line.
 name: nextage

@@ -2,7 +2,7 @@
   Fetch mobile manipulator, MJCF for MuJoCo 2.2.2.
 
   Kinematics, limits, damping, masses and inertias: fetch_description/robots/fetch.urdf
-  (ZebraDevs/fetch_ros 9c38de6), as collected in shared/robots/fetch_kinematics.yaml.
+  (ZebraDevs/fetch_ros 9c38de6), as collected in data/robots/fetch_kinematics.yaml.
   Geometry: primitive geoms sized from the collision-mesh bounding boxes of that file (the meshes
   are CC BY-NC-SA and are not used). Body frames equal the URDF link frames, so every joint origin
   is a body pos and every joint axis is the URDF axis.

@@ -3,7 +3,7 @@
 
   Kinematics, limits, damping, masses and inertias: nextage_description/urdf/NextageOpen.urdf
   (tork-a/rtmros_nextage e605274), cross-checked with the hrpsys VRML model, as collected in
-  shared/robots/nextage_kinematics.yaml. Geometry: primitive geoms sized from the per-link mesh
+  data/robots/nextage_kinematics.yaml. Geometry: primitive geoms sized from the per-link mesh
   bounding boxes of that file (the meshes are Kawada's copyrighted model and are not used). Body
   frames equal the URDF link frames; the 15 deg shoulder roll is the quat of the J0 bodies.
 

@@ -1,4 +1,4 @@
-// Kinematic facts of Fetch and NEXTAGE OPEN copied from shared/robots/*_kinematics.yaml (URDF
+// Kinematic facts of Fetch and NEXTAGE OPEN copied from data/robots/*_kinematics.yaml (URDF
 // joint origins, axes, limits, link masses), used by the tests to check the MJCF models and to
 // compute forward kinematics independently of MuJoCo.
 #pragma once

@@ -1,5 +1,5 @@
 // The paper's printed rules and reward summaries, transcribed verbatim (typos included) from
-// /work/shared/paper/skill-agent-library.tex, and compared rule by rule with what the library
+// the paper (Takamatsu et al., "Designing Library of Skill-Agents"), and compared rule by rule with what the library
 // derives from the skills' d-state transitions. Where the print disagrees with the derivation
 // the library follows the derivation and the entry records the difference with a comment; typos
 // are corrected by explicit (typo, fix) pairs that the test checks are really in the print.
