@@ -13,6 +13,9 @@ constexpr double kImpedance = 0.9;  // the training envs' flat impedance
 // A tracking solve that missed the 1e-5 tolerance by less than this is still followed.
 constexpr double kInexactPosM = 1e-3;
 constexpr double kInexactRotRad = 0.01;
+constexpr double kSoftWristNmPerRad = 100;
+constexpr double kSoftWristRotRad = 0.15;
+constexpr double kSoftWristRotationWeight = 0.1;
 }
 
 Carrier::Carrier(std::shared_ptr<const World> world, double control_period_s)
@@ -56,6 +59,8 @@ void Carrier::Reset(const Pose& scene_pose, double settle_s) {
   q_target_ = world_->robot().home();
   q_prev_ = q_target_;
   ik_counts_ = IkCounts();
+  inexact_rot_rad_ = kInexactRotRad;
+  tracking_options_.rotation_scale_m = world_->robot().ik_options().rotation_scale_m;
   for (size_t i = 0; i < world_->ik_joints().size(); ++i)
     if (world_->ik_joints()[i].actuator >= 0)
       d_->ctrl[world_->ik_joints()[i].actuator] = q_target_[static_cast<int>(i)];
@@ -113,7 +118,7 @@ CarryStatus Carrier::Step(const Pose& hand_target, Vec3* f_world, Vec3* tau_worl
   ik_.Track(hand_target, q_target_, dt, &ik_result_);
   ik_.set_options(world_->robot().ik_options());
   bool ok = ik_result_.status == robots::IkStatus::kConverged;
-  if (!ok && ik_result_.pos_err_m < kInexactPosM && ik_result_.rot_err_rad < kInexactRotRad) {
+  if (!ok && ik_result_.pos_err_m < kInexactPosM && ik_result_.rot_err_rad < inexact_rot_rad_) {
     ++ik_counts_.inexact;  // within a millimetre: keep tracking on this branch
     ok = true;
   }
@@ -222,6 +227,14 @@ void Carrier::Release(const std::string& object) {
 }
 
 void Carrier::SetCoupling(double k, double ratio, double rot_k) {
+  // A soft wrist turns the hand with the grasped object whatever the flange does: an orientation
+  // the arm cannot reach exactly is followed up to kSoftWristRotRad (the wrist torque it costs:
+  // 6.25 N m/rad x 0.15 rad = 0.9 N m, 2 N at a door handle 0.45 m out).
+  const bool soft = rot_k < kSoftWristNmPerRad;
+  inexact_rot_rad_ = soft ? kSoftWristRotRad : kInexactRotRad;
+  // ... and the tracking solve weighs orientation less, so position wins where both cannot hold.
+  tracking_options_.rotation_scale_m =
+      world_->robot().ik_options().rotation_scale_m * (soft ? kSoftWristRotationWeight : 1.0);
   // Damping as trained (C = ratio x K); the weld stiffer by the arm's compliance in series.
   physics::SetWeld(m_, world_->grip_eq(), world_->robot().execution().CouplingWeldStiffness(k),
                    k * ratio, kImpedance, rot_k);

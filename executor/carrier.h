@@ -23,6 +23,7 @@ namespace sa::executor {
 struct IkCounts {
   int tracking_solves = 0;   ///< control steps tracked
   int inexact = 0;           ///< tracking missed the 1e-5 tolerance but within 1 mm / 0.01 rad
+                             ///< (0.15 rad with a soft wrist)
   int global_resolves = 0;   ///< tracking missed: re-solved globally from the posture seed
   int unreachable = 0;       ///< no solution near the current posture (the step was refused)
   double max_pos_err_m = 0;  ///< largest position error of an accepted solution
@@ -100,6 +101,7 @@ class Carrier {
   robots::IkSolver ik_;
   robots::IkResult ik_result_;
   robots::IkOptions tracking_options_;
+  double inexact_rot_rad_ = 0.01;  // orientation miss still followed (larger with a soft wrist)
   int substeps_ = 1;
   Eigen::VectorXd q_target_, q_prev_, q_interp_;
   Pose target_;
