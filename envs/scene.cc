@@ -23,19 +23,6 @@ std::shared_ptr<mjModel> CopyModel(const mjModel* m) {
   return std::shared_ptr<mjModel>(mj_copyModel(nullptr, m), mj_deleteModel);
 }
 
-void SolrefForStiffness(double k, double c, double d, double a, mjtNum* solref) {
-  solref[0] = -k * (1 - d) * a;
-  solref[1] = -c * (1 - d) * a;
-}
-
-void FlatSolimp(double d, mjtNum* solimp) {
-  solimp[0] = d;
-  solimp[1] = d;
-  solimp[2] = 0.001;
-  solimp[3] = 0.5;
-  solimp[4] = 2;
-}
-
 namespace {
 int Require(int id, const char* kind, const char* name) {
   if (id < 0) throw InputError(std::string("model has no ") + kind + " '" + name + "'");
@@ -49,22 +36,6 @@ int SiteId(const mjModel* m, const char* n) { return Require(mj_name2id(m, mjOBJ
 int EqId(const mjModel* m, const char* n) { return Require(mj_name2id(m, mjOBJ_EQUALITY, n), "equality", n); }
 int SensorAdr(const mjModel* m, const char* n) {
   return m->sensor_adr[Require(mj_name2id(m, mjOBJ_SENSOR, n), "sensor", n)];
-}
-
-void SetGeomContact(mjModel* m, int geom, int other_body, double k, double c, double d,
-                    double friction) {
-  const int b = m->geom_bodyid[geom];
-  const double a = m->body_invweight0[2 * b] + m->body_invweight0[2 * other_body];
-  SolrefForStiffness(k, c, d, a, m->geom_solref + mjNREF * geom);
-  FlatSolimp(d, m->geom_solimp + mjNIMP * geom);
-  m->geom_friction[3 * geom] = friction;
-}
-
-void SetWeld(mjModel* m, int eq, double k, double c, double d, double rot_k) {
-  const double a = m->body_invweight0[2 * m->eq_obj1id[eq]] + m->body_invweight0[2 * m->eq_obj2id[eq]];
-  SolrefForStiffness(k, c, d, a, m->eq_solref + mjNREF * eq);
-  FlatSolimp(d, m->eq_solimp + mjNIMP * eq);
-  m->eq_data[mjNEQDATA * eq + 10] = 4.0 * rot_k / k;  // torquescale (2.2.2 weld: K_rot = ts K / 4)
 }
 
 void Hand::Bind(const mjModel* m) {

@@ -10,6 +10,8 @@
 #include <memory>
 #include <string>
 
+#include "physics/compliance.h"
+
 namespace sa::envs {
 
 using Vec3 = Eigen::Vector3d;
@@ -19,19 +21,11 @@ using Quat = Eigen::Quaterniond;
 std::shared_ptr<mjModel> LoadModel(const std::string& mjcf_path);
 std::shared_ptr<mjModel> CopyModel(const mjModel* m);
 
-/// Flat-impedance solref for a spring-damper with static stiffness `k_n_per_m` and damping
-/// `c_ns_per_m` per constraint row, given impedance d and the summed body_invweight0 `a` of the
-/// two bodies (notes/mujoco-2.2.2.md: K = S / ((1-d) A), C = D / ((1-d) A)).
-void SolrefForStiffness(double k_n_per_m, double c_ns_per_m, double d, double a, mjtNum* solref);
-void FlatSolimp(double d, mjtNum* solimp);
-
-/// Sets a geom's contact spring-damper (stiffness per contact point), impedance and friction.
-void SetGeomContact(mjModel* m, int geom, int other_body, double k_n_per_m, double c_ns_per_m,
-                    double d, double friction);
-/// Sets a weld's translational stiffness/damping and its rotational stiffness in N m/rad (2.2.2:
-/// rotational stiffness = torquescale * K / 4 regardless of inertia).
-void SetWeld(mjModel* m, int eq, double k_n_per_m, double c_ns_per_m, double d,
-             double rot_k_nm_per_rad);
+// Contacts, welds and limits in physical units: physics/compliance.h (shared with the executor).
+using physics::FlatSolimp;
+using physics::SetGeomContact;
+using physics::SetWeld;
+using physics::SolrefForStiffness;
 
 int BodyId(const mjModel* m, const char* name);
 int GeomId(const mjModel* m, const char* name);
