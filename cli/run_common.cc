@@ -17,7 +17,7 @@ Json Vec(const double* v, int n) {
   return a;
 }
 
-Json TaskTraceJson(const executor::TaskOutcome& t) {
+Json TaskTraceJson(const executor::TaskOutcome& t, const RunReportInputs& in) {
   Json j;
   j["index"] = t.index;
   j["skill"] = t.skill;
@@ -31,6 +31,17 @@ Json TaskTraceJson(const executor::TaskOutcome& t) {
   j["settled_rmse_n"] = t.settled_rmse_n;
   j["final_dir_error_deg"] = t.final_dir_error_deg;
   j["scene_measure"] = t.scene_measure;
+  // What the report draws the forces against: the skill's thresholds (its trained env's) and
+  // the task's target normal force (PC1-PC1).
+  if (const executor::SkillAgent* a = in.agents ? in.agents->For(t.skill) : nullptr) {
+    j["delta_zero_n"] = a->delta_zero_n;
+    j["variant_delta_zero_n"] = a->variant_delta_zero_n;
+    j["delta_collision_n"] = a->delta_collision_n;
+    j["safety_stop_n"] = a->safety_stop_n;
+  }
+  if (in.model && t.index >= 0 && t.index < static_cast<int>(in.model->tasks.size()) &&
+      in.model->tasks[t.index].target_force_n > 0)
+    j["target_force_n"] = in.model->tasks[t.index].target_force_n;
   Json steps = Json::MakeArray();
   for (const executor::TaskStep& s : t.trace) {
     Json st;
@@ -49,14 +60,18 @@ Json TaskTraceJson(const executor::TaskOutcome& t) {
 
 }  // namespace
 
-void WriteRunReport(const std::string& dir, const std::string& task_path,
-                    const std::string& robot_path, const executor::RunResult& r) {
+void WriteRunReport(const std::string& dir, const executor::RunResult& r,
+                    const RunReportInputs& in) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw JobFailed("report: cannot create " + dir + ": " + ec.message());
   Json data = executor::RunJson(r);
-  data["task_path"] = task_path;
-  data["robot_path"] = robot_path;
+  data["task_path"] = in.task_path;
+  data["robot_path"] = in.robot_path;
+  Json names = Json::MakeArray();
+  for (const std::string& n : in.ik_joints) names.Push(n);
+  data["ik_joints"] = names;
+  if (!in.video_path.empty()) data["video"] = std::filesystem::absolute(in.video_path).string();
   Json per_trial = Json::MakeArray();
   for (const executor::TrialOutcome& t : r.trials) {
     Json tj;
@@ -78,7 +93,7 @@ void WriteRunReport(const std::string& dir, const std::string& task_path,
   data["per_trial"] = per_trial;
   if (!r.trials.empty()) {
     Json traces = Json::MakeArray();
-    for (const executor::TaskOutcome& t : r.trials[0].tasks) traces.Push(TaskTraceJson(t));
+    for (const executor::TaskOutcome& t : r.trials[0].tasks) traces.Push(TaskTraceJson(t, in));
     data["trial0"] = traces;
   }
   const std::string data_path = dir + "/data.json";

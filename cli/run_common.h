@@ -3,13 +3,25 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "executor/run.h"
+#include "executor/task_model.h"
 
 namespace sa::cli {
 
-/// Writes DIR/data.json (RunJson plus trial 0's traces) and runs the plotting script.
-void WriteRunReport(const std::string& dir, const std::string& task_path,
-                    const std::string& robot_path, const executor::RunResult& result);
+/// What the report needs beside the run's result.
+struct RunReportInputs {
+  std::string task_path, robot_path;
+  const executor::TaskModel* model = nullptr;   ///< target forces of the tasks
+  const executor::AgentSet* agents = nullptr;   ///< thresholds of the skills
+  std::vector<std::string> ik_joints;           ///< names of q's entries
+  std::string video_path;  ///< the MP4 of trial 0 if one was written (key frames: DIR/frames/)
+};
+
+/// Writes DIR/data.json (RunJson plus trial 0's traces, each task with its skill's thresholds
+/// and its target force) and runs scripts/run_report.py, which draws DIR/index.html.
+void WriteRunReport(const std::string& dir, const executor::RunResult& result,
+                    const RunReportInputs& in);
 
 }  // namespace sa::cli

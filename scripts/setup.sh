@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libglfw3-dev liblodepng-dev xvfb xauth libgl1-mesa-dri libglx-mesa0
   python3-numpy python3-h5py python3-matplotlib
+  ffmpeg  # skillagent run --video
 )
 
 missing=()

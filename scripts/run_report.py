@@ -1,0 +1,419 @@
+#!/usr/bin/python3
+"""Turns the data.json written by `skillagent run --report DIR` into PNG plots and DIR/index.html.
+
+    /usr/bin/python3 scripts/run_report.py DIR/data.json DIR
+
+The figures follow the paper's (section 4.3): the drawer's force along the drawing axis and
+orthogonal to it, the door's grasp-point trajectory with the estimated opening directions, the
+wipe's normal force against f_c, and the robot's joint trajectories over the whole trial. Key
+frames (DIR/frames/*.png, written by --video) and the MP4 are shown when present.
+
+Run with Debian's /usr/bin/python3 (python3-numpy, python3-matplotlib).
+"""
+import html
+import json
+import math
+import os
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.transforms  # noqa: E402
+
+DRAWER = ("PR-PR", "OP-PR", "PR-OP")
+DOOR = ("RV-RV", "OR-RV", "RV-OR")
+WIPE = ("PC1-PC1",)
+VARIANTS = ("OP-PR", "PR-OP", "OR-RV", "RV-OR")
+DPI = 100
+
+
+def fnum(v, fmt="{:.3f}"):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "-"
+    return fmt.format(v)
+
+
+def arrays(task):
+    steps = task["steps"]
+    t = np.array([s["t"] for s in steps], dtype=float)
+    f = np.array([s["f"] for s in steps], dtype=float).reshape(-1, 3)
+    d = np.array([s["dir"] for s in steps], dtype=float).reshape(-1, 3)
+    p = np.array([s["p"] for s in steps], dtype=float).reshape(-1, 3)
+    scene = np.array([s["scene"] for s in steps], dtype=float)
+    return t, f, d, p, scene
+
+
+def task_title(task):
+    ok = "succeeded" if task["success"] else "failed: " + task["failure"]
+    return f'task {task["index"]}: {task["written"]} ({task["skill"]}), {ok}'
+
+
+def mean_direction(d):
+    """The task's mean direction estimate (unit), over the steps that have one."""
+    n = np.linalg.norm(d, axis=1)
+    ok = n > 0.5
+    if not ok.any():
+        return None
+    m = (d[ok] / n[ok, None]).mean(axis=0)
+    return m / np.linalg.norm(m) if np.linalg.norm(m) > 1e-9 else None
+
+
+def end_marker(ax, task, t, y):
+    if len(t) and not task["success"]:
+        ax.plot(t[-1], y[-1], "rx", ms=9, mew=2, label="failure")
+
+
+def drawer_figure(tasks, out):
+    fig, axes = plt.subplots(2, len(tasks), figsize=(5.6 * len(tasks), 6.4), squeeze=False,
+                             gridspec_kw={"height_ratios": [2.2, 1]})
+    for k, task in enumerate(tasks):
+        t, f, d, _, scene = arrays(task)
+        ax, ax2 = axes[0][k], axes[1][k]
+        a = mean_direction(d)
+        if a is None or len(t) == 0:
+            ax.text(0.5, 0.5, "no direction estimate recorded", ha="center", transform=ax.transAxes)
+            continue
+        along = f @ a
+        orth = np.linalg.norm(f - np.outer(along, a), axis=1)
+        ax.plot(t, along, color="tab:blue", lw=1.4, label="along the drawing axis  f . c")
+        ax.plot(t, orth, color="tab:orange", lw=1.4, label="orthogonal  |f - (f . c) c|")
+        dc = task.get("delta_collision_n", 20.0)
+        ax.axhline(dc, color="tab:red", ls="--", lw=1, label=f"delta-collision {dc:g} N")
+        ax.axhline(-dc, color="tab:red", ls="--", lw=1)
+        if task["skill"] in VARIANTS:
+            dz = task.get("variant_delta_zero_n", 3.0)
+            ax.axhspan(-dz, dz, color="0.85", zorder=0, label=f"|f| < delta-zero {dz:g} N")
+        end_marker(ax, task, t, along)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_title(task_title(task), fontsize=9)
+        ax.set_ylabel("wrist force [N]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+        c = ", ".join(f"{v:+.2f}" for v in a)
+        ax.text(0.01, 0.02, f"c = ({c}) (mean estimate, world)", transform=ax.transAxes,
+                fontsize=7, color="0.3")
+        ax2.plot(t, scene * 100.0, color="tab:green", lw=1.4)
+        ax2.set_ylabel("drawer slide [cm]")
+        ax2.set_xlabel("trial time [s]")
+        ax2.grid(alpha=0.3)
+    fig.suptitle("Drawer: force along and orthogonal to the estimated drawing axis "
+                 "(step means, skill's bias removed)", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(out, dpi=DPI)
+    plt.close(fig)
+
+
+def door_figure(tasks, out):
+    fig, axes = plt.subplots(len(tasks), 2, figsize=(12.5, 5.0 * len(tasks) + 0.6),
+                             squeeze=False, gridspec_kw={"width_ratios": [1, 1.25]})
+    for k, task in enumerate(tasks):
+        t, f, d, p, scene = arrays(task)
+        ax, ax2 = axes[k][0], axes[k][1]
+        if len(t) == 0:
+            continue
+        ax.plot(p[:, 0], p[:, 1], color="tab:blue", lw=1.6, label="grasp point (tool)")
+        ax.plot(p[0, 0], p[0, 1], "o", color="tab:green", label="start")
+        ax.plot(p[-1, 0], p[-1, 1], "s", color="tab:red" if not task["success"] else "k",
+                label="end")
+        n = np.linalg.norm(d[:, :2], axis=1)
+        every = max(1, len(t) // 18)
+        idx = [i for i in range(0, len(t), every) if n[i] > 1e-6]
+        if idx:
+            span = max(np.ptp(p[:, 0]), np.ptp(p[:, 1]), 0.05)
+            u = d[idx, 0] / n[idx]
+            v = d[idx, 1] / n[idx]
+            ax.quiver(p[idx, 0], p[idx, 1], u, v, color="tab:orange", angles="xy",
+                      scale_units="xy", scale=1.0 / (0.12 * span), width=0.006,
+                      label="estimated opening direction c_t")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel("x [m] (world)")
+        ax.set_ylabel("y [m] (world)")
+        ax.set_title(task_title(task), fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+        fn = np.linalg.norm(f, axis=1)
+        ax2.plot(t, fn, color="tab:blue", lw=1.4, label="|f|")
+        dc = task.get("delta_collision_n", 20.0)
+        ax2.axhline(dc, color="tab:red", ls="--", lw=1, label=f"delta-collision {dc:g} N")
+        if task["skill"] in VARIANTS:
+            dz = task.get("variant_delta_zero_n", 3.0)
+            ax2.axhline(dz, color="0.5", ls=":", lw=1, label=f"delta-zero {dz:g} N")
+        end_marker(ax2, task, t, fn)
+        ax2.set_title(f'{task["written"]}: force on the hand and door angle', fontsize=9)
+        ax2.set_xlabel("trial time [s]")
+        ax2.set_ylabel("|f| on the hand [N]")
+        ax2.grid(alpha=0.3)
+        axr = ax2.twinx()
+        axr.plot(t, np.degrees(scene), color="tab:green", lw=1, alpha=0.8, label="door angle")
+        axr.set_ylabel("door hinge [deg]", color="tab:green")
+        lines = ax2.get_legend_handles_labels()
+        lines_r = axr.get_legend_handles_labels()
+        ax2.legend(lines[0] + lines_r[0], lines[1] + lines_r[1], fontsize=7, loc="upper left")
+    fig.suptitle("Door: grasp-point path in the horizontal plane with the estimated opening "
+                 "directions, and the force on the hand", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(out, dpi=DPI)
+    plt.close(fig)
+
+
+def wipe_figure(tasks, out):
+    fig, axes = plt.subplots(2, len(tasks), figsize=(8.5 * len(tasks), 6.4), squeeze=False,
+                             gridspec_kw={"height_ratios": [2, 1]})
+    for k, task in enumerate(tasks):
+        t, f, d, p, _ = arrays(task)
+        ax, ax2 = axes[0][k], axes[1][k]
+        if len(t) == 0:
+            continue
+        n = np.linalg.norm(d, axis=1)
+        unit = np.where(n[:, None] > 1e-9, d / np.maximum(n, 1e-9)[:, None], 0.0)
+        # dir is the observed surface normal, out of the surface toward the hand: the surface
+        # pushes the tool along +dir, so the pressing (normal) force is F-u = f . dir.
+        fu = np.einsum("ij,ij->i", f, unit)
+        ft = np.linalg.norm(f - fu[:, None] * unit, axis=1)
+        ax.plot(t, fu, color="tab:blue", lw=1.4, label="normal force F-u = f . n")
+        ax.plot(t, ft, color="tab:gray", lw=1, alpha=0.8, label="tangential |f_t| (friction)")
+        fc = task.get("target_force_n")
+        if fc is not None:
+            ax.axhline(fc, color="tab:green", ls="--", lw=1.2, label=f"f_c {fc:g} N (task)")
+        else:
+            ax.axhline(10.0, color="tab:green", ls="--", lw=1.2, label="f_c 10 N (task)")
+        dz = task.get("delta_zero_n")
+        if dz is not None:
+            ax.axhline(dz, color="tab:red", ls=":", lw=1, label=f"detach: delta-zero {dz:g} N")
+        end_marker(ax, task, t, fu)
+        rm = task.get("force_rmse_n")
+        st = task.get("settled_rmse_n")
+        ax.set_title(task_title(task) + f"\nRMSE about f_c {fnum(rm, '{:.2f}')} N, after 20 steps "
+                     f"{fnum(st, '{:.2f}')} N", fontsize=9)
+        ax.set_ylabel("force [N]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+        # Travel along the wipe: the tool's displacement orthogonal to the mean normal.
+        nm = mean_direction(d)
+        if nm is not None:
+            dp = p - p[0]
+            lateral = dp - np.outer(dp @ nm, nm)
+            ax2.plot(t, np.linalg.norm(lateral, axis=1) * 100, color="tab:purple", lw=1.4,
+                     label="travel along the surface [cm]")
+            axr = ax2.twinx()
+            axr.plot(t, (dp @ nm) * 1000, color="tab:orange", lw=1, label="along n [mm]")
+            axr.set_ylabel("along n [mm]", color="tab:orange")
+            h1, l1 = ax2.get_legend_handles_labels()
+            h2, l2 = axr.get_legend_handles_labels()
+            ax2.legend(h1 + h2, l1 + l2, fontsize=7, loc="upper left")
+        ax2.set_xlabel("trial time [s]")
+        ax2.set_ylabel("travel along the surface [cm]", color="tab:purple")
+        ax2.grid(alpha=0.3)
+    fig.suptitle("Wipe: normal force against the target f_c (step means, skill's bias removed)",
+                 fontsize=11)
+    fig.tight_layout()
+    fig.savefig(out, dpi=DPI)
+    plt.close(fig)
+
+
+def joints_figure(data, out):
+    tasks = data["trial0"]
+    t_all, q_all = [], []
+    bounds = []
+    for task in tasks:
+        steps = task["steps"]
+        if not steps:
+            continue
+        bounds.append((steps[0]["t"], steps[-1]["t"], task))
+        for s in steps:
+            t_all.append(s["t"])
+            q_all.append(s["q"])
+    fig, ax = plt.subplots(figsize=(11, 4.6))
+    if q_all:
+        q = np.array(q_all, dtype=float)
+        t = np.array(t_all, dtype=float)
+        names = data.get("ik_joints") or [f"q{i + 1}" for i in range(q.shape[1])]
+        cmap = plt.get_cmap("tab10" if q.shape[1] <= 10 else "tab20")
+        for i in range(q.shape[1]):
+            ax.plot(t, q[:, i], lw=1.2, color=cmap(i % cmap.N), label=names[i])
+        top = matplotlib.transforms.blended_transform_factory(ax.transData, ax.transAxes)
+        for k, (t0, t1, task) in enumerate(bounds):
+            ax.axvline(t0, color="0.4", lw=0.7, ls="--")
+            ax.axvspan(t0, t1, color="0.93" if k % 2 else "1.0", zorder=0)
+            ax.text(0.5 * (t0 + t1), 1.01, f'{task["index"]}\n{task["skill"]}', ha="center",
+                    va="bottom", fontsize=7, color="0.25", transform=top)
+        ax.legend(fontsize=7, ncol=2, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    ax.set_xlabel("trial time [s]")
+    ax.set_ylabel("joint position [rad or m]")
+    ax.set_title("Joint targets of the IK over the whole trial (tasks marked; trial 0)", pad=26)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=DPI)
+    plt.close(fig)
+
+
+def tasks_figure(data, out):
+    tasks = data["tasks"]
+    fig, ax = plt.subplots(figsize=(max(6, 0.9 * len(tasks) + 2), 3.4))
+    x = np.arange(len(tasks))
+    rates = [t["success_rate"] for t in tasks]
+    reached = [t["reached"] for t in tasks]
+    colors = ["tab:green" if r >= 0.999 else "tab:orange" if r > 0 else "tab:red" for r in rates]
+    ax.bar(x, rates, color=colors)
+    for i, (r, n) in enumerate(zip(rates, reached)):
+        ax.text(i, min(r, 1.0) + 0.02, f"{r:.2f}\n({n})", ha="center", va="bottom", fontsize=7)
+    ax.set_xticks(x)
+    ax.set_xticklabels([f'{t["index"]} {t["skill"]}\n{t["written"]}' for t in tasks], fontsize=7)
+    ax.set_ylim(0, 1.25)
+    ax.set_ylabel("success rate (of trials reaching it)")
+    ax.set_title(f'Per-task success over {data["trials"]} trial(s): overall '
+                 f'{data["success_rate"]:.3f}', fontsize=10)
+    ax.grid(alpha=0.3, axis="y")
+    fig.tight_layout()
+    fig.savefig(out, dpi=DPI)
+    plt.close(fig)
+
+
+def frame_caption(name):
+    m = re.match(r"(\d+)_t(\d+(?:\.\d+)?)s_?(.*)\.png$", name)
+    if not m:
+        return name
+    label = m.group(3).replace("_", " ") or "frame"
+    label = re.sub(r"^task(\d+) ", r"start of task \1: ", label)
+    return f"{label} (t = {float(m.group(2)):.2f} s of simulated time)"
+
+
+def summary_html(data):
+    e = html.escape
+    ik = data.get("ik", {})
+    rows = [
+        ("task model", data.get("task_path", data.get("task_model", ""))),
+        ("robot", f'{data.get("robot", "")} ({data.get("robot_path", "")})'),
+        ("agents", data.get("agents", "")),
+        ("trials, seed", f'{data["trials"]}, {data.get("seed", "")}'),
+        ("success rate", f'<b>{data["success_rate"]:.3f}</b>'),
+        ("failures (first of each failed trial)",
+         "; ".join(f"{e(k)} x{v}" for k, v in data.get("failures", {}).items()) or "none"),
+        ("IK", f'{ik.get("tracking_solves", 0)} tracking solves, {ik.get("global_resolves", 0)} '
+               f'global re-solves, {ik.get("unreachable", 0)} unreachable'),
+        ("simulated time", f'{data.get("sim_time_s", 0):.1f} s over all trials'),
+        ("real-time factor", f'{data.get("real_time_factor", 0):.2f}x (one thread per trial; '
+                             f'wall {data.get("wall_time_s", 0):.1f} s)'),
+    ]
+    out = ['<table class="kv">']
+    for k, v in rows:
+        out.append(f"<tr><th>{e(k)}</th><td>{v if k in ('success rate', 'failures (first of each failed trial)') else e(str(v))}</td></tr>")
+    out.append("</table>")
+    out.append("<h2>Per task</h2><table><tr><th>#</th><th>skill</th><th>written</th>"
+               "<th>reached</th><th>success</th><th>mean |f| N</th><th>peak N</th>"
+               "<th>F-u RMSE N</th><th>final dir. error deg</th><th>scene</th>"
+               "<th>failure kinds</th></tr>")
+    for t in data["tasks"]:
+        fails = "; ".join(f"{e(k)} x{v}" for k, v in t.get("failures", {}).items())
+        out.append(
+            f'<tr><td>{t["index"]}</td><td>{e(t["skill"])}</td><td>{e(t["written"])}</td>'
+            f'<td>{t["reached"]}</td><td>{t["success_rate"]:.3f}</td>'
+            f'<td>{fnum(t.get("mean_abs_force_n"), "{:.2f}")}</td>'
+            f'<td>{fnum(t.get("max_peak_force_n"), "{:.1f}")}</td>'
+            f'<td>{fnum(t.get("force_rmse_n"), "{:.2f}")}</td>'
+            f'<td>{fnum(t.get("final_dir_error_deg"), "{:.2f}")}</td>'
+            f'<td>{fnum(t.get("scene_measure_mean"), "{:.3f}")}</td><td>{fails}</td></tr>')
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def main():
+    if len(sys.argv) != 3:
+        print("usage: run_report.py DATA.json OUTDIR", file=sys.stderr)
+        return 2
+    data = json.loads(Path(sys.argv[1]).read_text())
+    outdir = Path(sys.argv[2])
+    outdir.mkdir(parents=True, exist_ok=True)
+    e = html.escape
+    trial0 = data.get("trial0", [])
+    sections = []
+
+    tasks_figure(data, outdir / "tasks.png")
+    sections.append(("Per-task success", "tasks.png",
+                     "Success rate of each task over the trials that reached it (in brackets)."))
+
+    drawer = [t for t in trial0 if t["skill"] in DRAWER and t["steps"]]
+    if drawer:
+        drawer_figure(drawer, outdir / "drawer_force.png")
+        sections.append((
+            "Drawer (trial 0)", "drawer_force.png",
+            "The wrist force (step means, the skill's bias removed, world frame) split along the "
+            "task's mean direction estimate c and orthogonal to it, with delta-collision and, for "
+            "the terminal variants, the delta-zero band; below, the drawer's slide joint."))
+    door = [t for t in trial0 if t["skill"] in DOOR and t["steps"]]
+    if door:
+        door_figure(door, outdir / "door_path.png")
+        sections.append((
+            "Door (trial 0)", "door_path.png",
+            "Top: the grasp point's path seen from above, with the agent's estimated opening "
+            "direction c_t every few steps. Bottom: |f| on the hand and the door's hinge angle."))
+    wipe = [t for t in trial0 if t["skill"] in WIPE and t["steps"]]
+    if wipe:
+        wipe_figure(wipe, outdir / "wipe_force.png")
+        sections.append((
+            "Wipe (trial 0)", "wipe_force.png",
+            "The normal force F-u = f . n (n: the observed surface normal, out of the surface "
+            "toward the hand) against the task's target f_c; below, the tool's travel."))
+    if trial0:
+        joints_figure(data, outdir / "joints.png")
+        sections.append(("Joint trajectories (trial 0)", "joints.png",
+                         "The IK joint targets of every recorded control step, all tasks in "
+                         "order (free-space holds between steps are not recorded)."))
+
+    parts = [
+        "<!DOCTYPE html><html><head><meta charset='utf-8'>",
+        f"<title>skillagent run: {e(data.get('task_model', ''))} on {e(data.get('robot', ''))}</title>",
+        "<style>body{font-family:sans-serif;max-width:1500px;margin:1em auto;padding:0 1em}"
+        "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:2px 8px;"
+        "font-size:13px;text-align:left}img{max-width:100%}.frames{display:flex;flex-wrap:wrap;"
+        "gap:8px}.frames figure{margin:0;width:360px}.frames figcaption{font-size:12px}"
+        "p.note{color:#555;font-size:13px}</style></head><body>",
+        f"<h1>skillagent run: {e(data.get('task_model', ''))} on {e(data.get('robot', ''))}, "
+        f"{e(data.get('agents', ''))} agents</h1>",
+        summary_html(data),
+    ]
+    if data.get("failed_trials"):
+        parts.append("<p class='note'>Failed trials (reproduce one with --seed "
+                     f"{data.get('seed')} and --trials k+1): " +
+                     "; ".join(f'trial {f["trial"]} task {f["task"]}: {e(f["failure"])}'
+                               for f in data["failed_trials"][:20]) + "</p>")
+    for title, png, note in sections:
+        parts.append(f"<h2>{e(title)}</h2><p class='note'>{e(note)}</p><img src='{png}'>")
+
+    video = data.get("video")
+    frames = sorted((outdir / "frames").glob("*.png")) if (outdir / "frames").is_dir() else []
+    mp4s = sorted(outdir.glob("*.mp4"))
+    if video or frames or mp4s:
+        parts.append("<h2>Video of trial 0</h2>")
+        links = []
+        if video and Path(video).exists():
+            links.append(os.path.relpath(video, outdir.resolve()))
+        for m in mp4s:
+            rel = m.name
+            if rel not in links and (not video or Path(video).resolve() != m.resolve()):
+                links.append(rel)
+        for rel in links:
+            parts.append(f"<p><a href='{e(rel)}'>{e(rel)}</a> (MP4, 30 frames per second of "
+                         "simulated time: plays in real time)</p>")
+        if links:
+            parts.append(f"<video src='{e(links[0])}' controls width='720'></video>")
+        if frames:
+            parts.append("<p class='note'>Key frames: the first, the start of each task, the "
+                         "last.</p><div class='frames'>")
+            for fr in frames:
+                rel = f"frames/{fr.name}"
+                parts.append(f"<figure><a href='{e(rel)}'><img src='{e(rel)}'></a>"
+                             f"<figcaption>{e(frame_caption(fr.name))}</figcaption></figure>")
+            parts.append("</div>")
+    parts.append("<p class='note'>data: <a href='data.json'>data.json</a></p></body></html>")
+    (outdir / "index.html").write_text("\n".join(parts))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
