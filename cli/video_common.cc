@@ -173,12 +173,12 @@ std::vector<std::string> VideoRecorder::Write(const executor::TrialOutcome& tria
   Eigen::Vector2d ahead(work.x() - base.x(), work.y() - base.y());
   if (ahead.norm() < 1e-6) ahead = Eigen::Vector2d(1, 0);
   const double yaw = std::atan2(ahead.y(), ahead.x());
-  // The camera stands at the robot's left, 95 deg from its forward axis (just behind its
-  // shoulder), so that the face of the scene the hand works on is seen at an angle.
-  const double cam_dir = yaw + 95.0 * M_PI / 180.0;
+  // The camera stands behind the robot's left shoulder, 125 deg from its forward axis, so that
+  // the face of the scene the hand works on (it faces the robot) is seen at an angle.
+  const double cam_dir = yaw + 125.0 * M_PI / 180.0;
   cam.azimuth_deg = (cam_dir + M_PI) * 180.0 / M_PI;
-  cam.elevation_deg = -18;
-  cam.distance = 2.7;
+  cam.elevation_deg = -22;
+  cam.distance = 2.4;
 
   const std::string cmd = "ffmpeg -hide_banner -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
                           std::to_string(o.width) + "x" + std::to_string(o.height) + " -r " +
