@@ -769,9 +769,9 @@ RunResult RunTasks(const std::shared_ptr<const World>& world, const TaskModel& m
       const auto s0 = std::chrono::steady_clock::now();
       const bool record = k < opt.record_trials;
       if (record && opt.on_physics_step) {
-        int step = 0;
+        // The step counter lives in the hook itself (the hook outlives this block).
         const double dt = carrier.model()->opt.timestep;
-        carrier.set_substep_hook([&opt, k, &step, dt](const mjModel* m, const mjData* d) {
+        carrier.set_substep_hook([&opt, k, step = 0, dt](const mjModel* m, const mjData* d) mutable {
           opt.on_physics_step(k, ++step * dt, m, d);
         });
       } else {
