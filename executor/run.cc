@@ -31,7 +31,7 @@ constexpr int kTimeoutMarginSteps = 30;
 // NC-PC-a: how far past the demonstrated end position the hand may search for the contact.
 constexpr double kApproachOvershootM = 0.05;
 // Largest turn of the commanded hand orientation per control step of a contact skill. Measured on
-// the door (10 trials, policy): 0.01 rad: Fetch 0.7 success at 7.0 N; 0.02: 0.0 at 18.5 N;
+// the door (one robot, 10 trials, policy): 0.01 rad: 0.7 success at 7.0 N; 0.02: 0.0 at 18.5 N;
 // 0.04: 0.0 at 48 N (F-u > delta-collision): turning the flange shakes the hand.
 constexpr double kMaxTurnPerStepRad = 0.01;
 // NC-PC-a: the last stretch before the demonstrated contact is crept at 1 mm per step (20 mm/s),
