@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "common/config.h"
 #include "executor/carrier.h"
 #include "executor/world.h"
+#include "physics/compliance.h"
 
 namespace sa::executor {
 namespace {
@@ -106,6 +108,65 @@ TEST(World, PlacesTheWorkSiteAtTheRobotsWorkspace) {
   const Vec3 p(d->site_xpos[3 * work], d->site_xpos[3 * work + 1], d->site_xpos[3 * work + 2]);
   EXPECT_LT((p - world->robot().execution().workspace_position).norm(), 1e-12);
   mj_deleteData(d);
+}
+
+}  // namespace
+}  // namespace sa::executor
+
+namespace sa::executor {
+namespace {
+
+/// Time of the first zero crossing back through rest after a kick of the hand along x: half the
+/// period of the hand's oscillation in its coupling (MuJoCo's soft weld is not a plain spring:
+/// its dynamic rate is set by the impedance as well as the stiffness).
+double HalfPeriodS(const mjModel* m, mjData* d, int hand_dof, int hand_body,
+                   const std::function<void()>& step) {
+  const double x0 = d->xpos[3 * hand_body];
+  d->qvel[hand_dof] = 0.05;
+  double t = 0, peak = 0;
+  for (int i = 0; i < 2000; ++i) {
+    step();
+    t += m->opt.timestep;
+    const double x = d->xpos[3 * hand_body] - x0;
+    peak = std::max(peak, x);
+    if (peak > 1e-4 && x < 0) return t;
+  }
+  return -1;
+}
+
+TEST(HandDynamics, TheCarriedHandSwingsAsTheTrainingHand) {
+  // Training (models/training/pr_pr.xml): the hand welded to a mocap target at 5 kN/m, C/K 20 ms.
+  auto train = std::shared_ptr<mjModel>(
+      mj_loadXML((std::string(SA_SOURCE_DIR) + "/models/training/pr_pr.xml").c_str(), nullptr,
+                 nullptr, 0),
+      mj_deleteModel);
+  ASSERT_TRUE(train);
+  const int grip = mj_name2id(train.get(), mjOBJ_EQUALITY, "grip");
+  physics::SetWeld(train.get(), grip, 5000, 100, 0.9, 1250);
+  mjData* td = mj_makeData(train.get());
+  mj_forward(train.get(), td);
+  const int hb = mj_name2id(train.get(), mjOBJ_BODY, "hand");
+  const double t_train =
+      HalfPeriodS(train.get(), td, train->jnt_dofadr[train->body_jntadr[hb]], hb,
+                  [&] { mj_step(train.get(), td); });
+  mj_deleteData(td);
+  ASSERT_GT(t_train, 0);
+  for (const char* robot : {"fetch", "nextage"}) {
+    auto world = MakeWorld(robot);
+    // One control period = one physics step, so Hold(1) advances the robot (PD, gravity
+    // compensation) by a single step.
+    Carrier c(world, world->model()->opt.timestep);
+    c.Reset(world->scene_pose(), 0.5);
+    const double t_robot = HalfPeriodS(c.model(), c.data(), world->hand_dof(), world->hand_body(),
+                                       [&] { c.Hold(1); });
+    std::printf("hand half period: training %.1f ms, %s %.1f ms\n", 1e3 * t_train, robot,
+                1e3 * t_robot);
+    ASSERT_GT(t_robot, 0);
+    // Measured: training 165 ms, Fetch 136 ms, Nextage 133 ms (0.81x): the weld's impedance
+    // counts the flange's mobility, so the carried hand swings about 20% faster than in
+    // training while its static stiffness matches (press test above).
+    EXPECT_NEAR(t_robot / t_train, 1.0, 0.25) << robot;
+  }
 }
 
 }  // namespace
