@@ -65,10 +65,6 @@ executor::SkillAgent MakeSkillAgent(const std::string& base, const RunArgs& a) {
   s.delta_collision_n = env.common.delta_collision_n;
   s.safety_stop_n = env.common.safety_stop_n;
   s.max_error_deg = env.common.max_error_deg;
-  // The grasp weld at the drawn contact stiffness, as RV-RV's training grasp (a stiffer grasp,
-  // 100 kN/m, standing in for PR-PR's peg and PC1-PC1's pad being part of the tool, made the
-  // hand-object chain ring at 1 ms: drawer classical 0.0, wipe policy 0.15).
-  s.grasp_stiffness_n_per_m = 0;
   if (a.agents == "policy") {
     const std::string path = a.policies_dir + "/" + FileStem(base) + ".h5";
     auto policy = policies::Policy::Load(path);

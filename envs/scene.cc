@@ -103,21 +103,4 @@ void Hand::Drive(const mjModel* m, mjData* d, const Vec3& p0, const Quat& q0, co
 Vec3 Hand::ToolPos(const mjData* d) const { return Eigen::Map<const Vec3>(d->xpos + 3 * tool_body_); }
 
 
-void Perpendiculars(const Vec3& s, Vec3* t, Vec3* u) {
-  Vec3 ref = std::fabs(s.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
-  *t = ref.cross(s).normalized();
-  *u = s.cross(*t);
-}
-
-Vec3 TiltAbout(const Vec3& v, double angle_rad, double phi) {
-  Vec3 t, u;
-  Perpendiculars(v.normalized(), &t, &u);
-  const Vec3 axis = std::cos(phi) * t + std::sin(phi) * u;
-  return Eigen::AngleAxisd(angle_rad, axis) * v;
-}
-
-double AngleDeg(const Vec3& a, const Vec3& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
-}
-
 }  // namespace sa::envs

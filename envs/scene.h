@@ -11,6 +11,7 @@
 #include <string>
 
 #include "physics/compliance.h"
+#include "skills/frames.h"
 
 namespace sa::envs {
 
@@ -58,11 +59,9 @@ class Hand {
   int64_t* physics_ns_ = nullptr;
 };
 
-/// Rotates `v` by `angle_rad` about an axis perpendicular to it chosen by `phi` in [0, 2 pi):
-/// the demonstration's direction error (paper section 4.2 domain randomisation).
-Vec3 TiltAbout(const Vec3& v, double angle_rad, double phi);
-/// An orthonormal pair (t, u) perpendicular to unit `s`.
-void Perpendiculars(const Vec3& s, Vec3* t, Vec3* u);
-double AngleDeg(const Vec3& a, const Vec3& b);
+// Skill-frame vectors and the demonstration's error: skills/frames.h (shared with the executor).
+using skills::AngleDeg;
+using skills::Perpendiculars;
+using skills::TiltAbout;
 
 }  // namespace sa::envs

@@ -61,21 +61,7 @@ void Carrier::Reset(const Pose& scene_pose, double settle_s) {
   ik_counts_ = IkCounts();
   inexact_rot_rad_ = kInexactRotRad;
   tracking_options_.rotation_scale_m = world_->robot().ik_options().rotation_scale_m;
-  for (size_t i = 0; i < world_->ik_joints().size(); ++i)
-    if (world_->ik_joints()[i].actuator >= 0)
-      d_->ctrl[world_->ik_joints()[i].actuator] = q_target_[static_cast<int>(i)];
-  // Robot joints outside the IK (posture, locked joints) hold their reference position.
-  const robots::Robot& robot = world_->robot();
-  const mjModel* rm = robot.model();
-  for (int a = 0; a < rm->nu; ++a) {
-    if (rm->actuator_trntype[a] != mjTRN_JOINT) continue;
-    const int rj = rm->actuator_trnid[2 * a];
-    const int wa = mj_name2id(m_, mjOBJ_ACTUATOR, mj_id2name(rm, mjOBJ_ACTUATOR, a));
-    if (wa >= 0) d_->ctrl[wa] = robot.reference_qpos()[rm->jnt_qposadr[rj]];
-  }
-  for (size_t i = 0; i < world_->ik_joints().size(); ++i)
-    if (world_->ik_joints()[i].actuator >= 0)
-      d_->ctrl[world_->ik_joints()[i].actuator] = q_target_[static_cast<int>(i)];
+  std::copy(world_->ctrl_home().begin(), world_->ctrl_home().end(), d_->ctrl);
   mj_forward(m_, d_);
   // The commanded hand pose is the tool site's pose at the joint targets (the hand itself hangs
   // a little below it under gravity: m g / K = 2.4 mm).
@@ -175,7 +161,7 @@ void Carrier::Interpolate(Vec3* f_world, Vec3* tau_world) {
     q_interp_ = q_prev_ + alpha * (q_target_ - q_prev_);
     PhysicsStep(q_interp_);
     f_sum += ToolForceWorld();
-    tau_sum += ToolTorqueWorld();
+    if (tau_world) tau_sum += ToolTorqueWorld();
   }
   if (f_world) *f_world = f_sum / substeps_;
   if (tau_world) *tau_world = tau_sum / substeps_;
@@ -240,8 +226,7 @@ void Carrier::SetCoupling(double k, double ratio, double rot_k) {
                    k * ratio, kImpedance, rot_k);
 }
 
-void Carrier::SetContacts(double k, double ratio, double friction, double grasp_k) {
-  if (grasp_k <= 0) grasp_k = k;
+void Carrier::SetContacts(double k, double ratio, double friction) {
   const int scene = world_->scene_body();
   for (int g = 0; g < m_->ngeom; ++g) {
     if (!(m_->geom_contype[g] & 2)) continue;
@@ -255,7 +240,7 @@ void Carrier::SetContacts(double k, double ratio, double friction, double grasp_
   // Attach welds (rotational stiffness k/4, as training RV-RV's grasp weld).
   for (int eq = 0; eq < m_->neq; ++eq)
     if (eq != world_->grip_eq() && m_->eq_type[eq] == mjEQ_WELD)
-      physics::SetWeld(m_, eq, grasp_k, grasp_k * ratio, kImpedance, grasp_k / 4);
+      physics::SetWeld(m_, eq, k, k * ratio, kImpedance, k / 4);
   for (int j = 0; j < m_->njnt; ++j) {
     if (!m_->jnt_limited[j] || m_->jnt_type[j] != mjJNT_SLIDE) continue;
     int b = m_->jnt_bodyid[j];

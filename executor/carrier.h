@@ -69,11 +69,11 @@ class Carrier {
   void Release(const std::string& object);
   /// The coupling weld's stiffness (translational N/m, damping C/K s, rotational N m/rad).
   void SetCoupling(double k_n_per_m, double damping_ratio_s, double rot_k_nm_per_rad);
-  /// Contact spring-damper and friction of every collidable scene geom (per contact point) and
-  /// the stop stiffness of limited scene slide joints; the grasp welds get `grasp_k_n_per_m`
-  /// (<= 0: the contact stiffness).
-  void SetContacts(double k_n_per_m, double damping_ratio_s, double friction,
-                   double grasp_k_n_per_m = 0);
+  /// Contact spring-damper and friction of every collidable scene geom (per contact point), the
+  /// grasp welds (the same stiffness, as RV-RV's training grasp; a 100 kN/m grasp made the
+  /// hand-object chain ring at 1 ms: drawer classical 0.0, wipe policy 0.15 success) and the stop
+  /// stiffness of limited scene slide joints.
+  void SetContacts(double k_n_per_m, double damping_ratio_s, double friction);
 
   const IkCounts& ik_counts() const { return ik_counts_; }
   const Eigen::VectorXd& q_target() const { return q_target_; }

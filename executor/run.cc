@@ -10,6 +10,7 @@
 
 #include "common/config.h"
 #include "executor/carrier.h"
+#include "skills/frames.h"
 #include "skills/reward.h"
 #include "skills/taxonomy.h"
 
@@ -66,21 +67,10 @@ class Rng {
   std::mt19937_64 g_;
 };
 
-void Perpendiculars(const Vec3& s, Vec3* t, Vec3* u) {
-  const Vec3 ref = std::fabs(s.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
-  *t = ref.cross(s).normalized();
-  *u = s.cross(*t);
-}
-
-/// The rotation by `angle` about an axis perpendicular to `v` picked by `phi`.
+/// The rotation TiltAbout applies (skills/frames.h), as a quaternion: it turns a task's wipe
+/// direction with its normal.
 Quat TiltRotation(const Vec3& v, double angle, double phi) {
-  Vec3 t, u;
-  Perpendiculars(v.normalized(), &t, &u);
-  return Quat(Eigen::AngleAxisd(angle, std::cos(phi) * t + std::sin(phi) * u));
-}
-
-double AngleDeg(const Vec3& a, const Vec3& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) / kDeg;
+  return Quat(Eigen::AngleAxisd(angle, skills::TiltAxis(v, phi)));
 }
 
 /// A right-handed frame with x along `x` and z as close to `z_hint` as x allows.
@@ -192,8 +182,8 @@ class TrialRunner {
   /// One control step toward `target`; records the step; false when IK refused it.
   bool StepTo(const Pose& target, Vec3* f_world, TaskOutcome* out, const Vec3& dir_est,
               double scene_value) {
-    Vec3 f, tau;
-    const CarryStatus s = c_.Step(target, &f, &tau);
+    Vec3 f;
+    const CarryStatus s = c_.Step(target, &f, nullptr);
     const bool ok = s == CarryStatus::kOk;
     if (!ok) out->failure = "IK unreachable";
     RecordStep(f, out, dir_est, scene_value, ok ? "running" : "failed: IK unreachable");
@@ -292,7 +282,7 @@ class TrialRunner {
     const double k = opt_.randomize ? rng_->Uniform(agent->contact_stiffness_n_per_m)
                                     : mid(agent->contact_stiffness_n_per_m);
     const double mu = opt_.randomize ? rng_->Uniform(agent->friction) : mid(agent->friction);
-    c_.SetContacts(k, agent->contact_damping_ratio_s, mu, agent->grasp_stiffness_n_per_m);
+    c_.SetContacts(k, agent->contact_damping_ratio_s, mu);
   }
 
   void Grasp(const Task& task, TaskOutcome* out) {
@@ -346,7 +336,7 @@ class TrialRunner {
     th.delta_zero_n = 3.0;  // the paper's real-robot value (section 4.3.1)
     skills::AgentConfig steps;  // the agents' step and ramp
     Vec3 t, u;
-    Perpendiculars(dir, &t, &u);
+    skills::Perpendiculars(dir, &t, &u);
     const Vec3 start = c_.ToolPose().pos;
     Pose target = c_.hand_target();
     double commanded = 0;
@@ -527,7 +517,7 @@ class TrialRunner {
       const Vec3 tool = c_.ToolPose().pos;
       if (base == "PR-PR") {
         s = frame.r * state.c;
-        Perpendiculars(s, &tt, &u);
+        skills::Perpendiculars(s, &tt, &u);
         pos_s = (tool - tool0).dot(s);
       } else if (base == "RV-RV") {
         s = frame.r * state.c;
@@ -582,7 +572,7 @@ class TrialRunner {
       out->scene_measure = coverage.Fraction();
     } else {
       // The estimate against the true direction at the hand: the scene's own constraint.
-      out->final_dir_error_deg = AngleDeg(frame.r * state.c, TrueDirection(frame.r * state.c));
+      out->final_dir_error_deg = skills::AngleDeg(frame.r * state.c, TrueDirection(frame.r * state.c));
       out->scene_measure = ObjectJointValue() - joint0;
       if (object_joint_ >= 0 && c_.model()->jnt_type[object_joint_] == mjJNT_HINGE)
         out->scene_measure /= kDeg;
@@ -662,7 +652,7 @@ class TrialRunner {
   /// strip's height band.
   class StripCoverage {
    public:
-    explicit StripCoverage(const TrialRunner& r) : r_(r) {
+    explicit StripCoverage(const TrialRunner& r) {
       const mjModel* m = r.c_.model();
       geom_ = mj_name2id(m, mjOBJ_GEOM, "strip");
       if (geom_ < 0) return;
@@ -696,7 +686,6 @@ class TrialRunner {
     }
 
    private:
-    const TrialRunner& r_;
     int geom_ = -1;
     double half_len_ = 0, half_band_ = 0, lo_ = 1e9, hi_ = -1e9;
     Vec3 center_ = Vec3::Zero(), axis_ = Vec3::UnitX(), band_axis_ = Vec3::UnitZ();

@@ -50,10 +50,6 @@ struct SkillAgent {
   Range contact_stiffness_n_per_m{20000, 20000};
   double contact_damping_ratio_s = 0.002;
   Range friction{0.3, 0.3};
-  /// The grasp weld (tool to object). RV-RV trained with a grasp weld at the contact stiffness
-  /// (0: use the drawn contact stiffness); PR-PR and PC1-PC1 trained with the object part of
-  /// the tool, which a stiff grasp reproduces.
-  double grasp_stiffness_n_per_m = 0;
   double delta_zero_n = 0.5, variant_delta_zero_n = 3.0, delta_collision_n = 20,
          safety_stop_n = 400;
   double max_error_deg = 15;  ///< the demonstration errors it was trained for

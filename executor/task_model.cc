@@ -39,6 +39,14 @@ struct SkillParams {
 const Param kStart{"start_position", Kind::kPosition, true, true};
 const Param kEnd{"end_position", Kind::kPosition, true, false};
 
+// The rotational skills (PTG5): door open and door adjust take the same parameters.
+const std::vector<Param> kRotation = {{"rotation_axis", Kind::kUnit, true, false},
+                                      {"rotation_center_position", Kind::kPosition, true, false},
+                                      {"rotation_radius", Kind::kPositive, true, false},
+                                      {"goal_angle_deg", Kind::kAngle, true, false},
+                                      kStart,
+                                      {"hand_trajectory", Kind::kPositions, false, false}};
+
 const std::vector<SkillParams>& Table() {
   static const std::vector<SkillParams> table = {
       {"grasp",
@@ -62,20 +70,8 @@ const std::vector<SkillParams>& Table() {
         {"target_force_n", Kind::kPositive, true, false},
         kStart}},
       {"PR-PR", {{"drawing_axis", Kind::kUnit, true, false}, kStart, kEnd}},
-      {"OR-RV",
-       {{"rotation_axis", Kind::kUnit, true, false},
-        {"rotation_center_position", Kind::kPosition, true, false},
-        {"rotation_radius", Kind::kPositive, true, false},
-        {"goal_angle_deg", Kind::kAngle, true, false},
-        kStart,
-        {"hand_trajectory", Kind::kPositions, false, false}}},
-      {"RV-RV",
-       {{"rotation_axis", Kind::kUnit, true, false},
-        {"rotation_center_position", Kind::kPosition, true, false},
-        {"rotation_radius", Kind::kPositive, true, false},
-        {"goal_angle_deg", Kind::kAngle, true, false},
-        kStart,
-        {"hand_trajectory", Kind::kPositions, false, false}}},
+      {"OR-RV", kRotation},
+      {"RV-RV", kRotation},
   };
   return table;
 }

@@ -193,6 +193,15 @@ void World::ComputeHome() {
   for (int i = 0; i < 4; ++i) d->qpos[hand_qpos_ + 3 + i] = q[i];
   qpos_home_.assign(d->qpos, d->qpos + model_->nq);
   mj_deleteData(d);
+
+  ctrl_home_.assign(model_->nu, 0.0);
+  for (int a = 0; a < rm->nu; ++a) {
+    if (rm->actuator_trntype[a] != mjTRN_JOINT) continue;
+    const int wa = mj_name2id(model_, mjOBJ_ACTUATOR, mj_id2name(rm, mjOBJ_ACTUATOR, a));
+    if (wa >= 0) ctrl_home_[wa] = robot_->reference_qpos()[rm->jnt_qposadr[rm->actuator_trnid[2 * a]]];
+  }
+  for (size_t i = 0; i < ik_joints_.size(); ++i)
+    if (ik_joints_[i].actuator >= 0) ctrl_home_[ik_joints_[i].actuator] = robot_->home()[static_cast<int>(i)];
 }
 
 void World::PlaceScene(mjModel* m, const Pose& scene) const {

@@ -74,11 +74,13 @@ class World {
   /// The scene's root pose in the world (the placement rule above).
   const Pose& scene_pose() const { return scene_pose_; }
   Vec3 ToWorld(const Vec3& p_scene) const { return scene_pose_.quat * p_scene + scene_pose_.pos; }
-  Vec3 DirToWorld(const Vec3& d_scene) const { return scene_pose_.quat * d_scene; }
 
   /// qpos of the composed model at the start of a trial: robot at home (IK joints) and posture,
   /// hand at the tool site, scene joints at 0.
   const std::vector<double>& qpos_home() const { return qpos_home_; }
+  /// ctrl of the composed model at the start of a trial: every robot PD actuator at its
+  /// joint's home (IK joints) or reference position (posture, locked joints).
+  const std::vector<double>& ctrl_home() const { return ctrl_home_; }
   /// Places the scene root at `scene` in a model copy (trial randomisation of the placement).
   void PlaceScene(mjModel* m, const Pose& scene) const;
 
@@ -99,7 +101,7 @@ class World {
       ft_torque_adr_ = -1, grip_eq_ = -1, hand_qpos_ = -1, hand_dof_ = -1, scene_body_ = -1,
       work_site_ = -1;
   Pose scene_pose_;
-  std::vector<double> qpos_home_;
+  std::vector<double> qpos_home_, ctrl_home_;
 };
 
 /// Path of the compliant hand MJCF shipped with the project.
