@@ -349,9 +349,11 @@ class TrialRunner {
       if (!StepTo(target, &f, out, dir, 0)) break;
       const double travel = (c_.ToolPose().pos - start).dot(dir);
       const skills::Evaluation e = skills::CheckStep(program, th, f, dir, t, u, travel, goal_m,
-                                                     steps.step_m, /*with_reason=*/true);
+                                                     steps.step_m, /*with_reason=*/false);
       if (e.penalty) {
-        out->failure = e.Reason();
+        out->failure = skills::CheckStep(program, th, f, dir, t, u, travel, goal_m, steps.step_m,
+                                         /*with_reason=*/true)
+                           .Reason();
         break;
       }
       if (e.reward) {
@@ -423,14 +425,18 @@ class TrialRunner {
 
     const Vec3 hand0 = c_.hand_target().pos;
     const Quat q0 = c_.hand_target().quat;
-    const std::string& base = agent->base_skill;
+    // The base skill, decoded once (no string compare per step).
+    enum class Base { kPrismatic, kRevolute, kWipe };
+    const Base base = agent->base_skill == "PR-PR"   ? Base::kPrismatic
+                      : agent->base_skill == "RV-RV" ? Base::kRevolute
+                                                     : Base::kWipe;
     SkillFrame frame;
     frame.origin = hand0;
     skills::Demonstration demo;
     Vec3 axis_w = Vec3::Zero(), center_w = Vec3::Zero();  // RV-RV family: the demonstrated hinge
     double goal_s = 0, tol_s = cfg.step_m;
     int planned_steps = 0;
-    if (base == "PR-PR") {
+    if (base == Base::kPrismatic) {
       const Vec3 dir_s = task.skill == "OP-PR"   ? task.detach_direction
                          : task.skill == "PR-OP" ? task.attach_direction
                                                  : task.drawing_axis;
@@ -441,7 +447,7 @@ class TrialRunner {
       demo.direction = Vec3::UnitX();
       goal_s = std::fabs((task.end_position - task.start_position).dot(dir_s));
       planned_steps = static_cast<int>(std::ceil(goal_s / cfg.step_m)) + cfg.ramp_steps;
-    } else if (base == "RV-RV") {
+    } else if (base == Base::kRevolute) {
       const Quat err = TiltRotation(task.rotation_axis, err_deg * kDeg, phi);
       axis_w = (nominal_.quat * (err * task.rotation_axis)).normalized();
       center_w = ToWorld(nominal_, task.rotation_center_position);
@@ -480,7 +486,7 @@ class TrialRunner {
 
     const skills::RewardProgram program = skills::CompileSkill(task.skill);
     skills::Thresholds th;
-    const bool variant = task.skill != base;
+    const bool variant = task.skill != agent->base_skill;
     th.delta_zero_n = variant ? agent->variant_delta_zero_n : agent->delta_zero_n;
     th.delta_collision_n = agent->delta_collision_n;
     const int limit = planned_steps + kTimeoutMarginSteps;
@@ -502,7 +508,7 @@ class TrialRunner {
       const double turn = q_prev.angularDistance(target.quat);
       if (turn > kMaxTurnPerStepRad)
         target.quat = q_prev.slerp(kMaxTurnPerStepRad / turn, target.quat).normalized();
-      const Vec3 est_w = frame.r * (base == "PC1-PC1" ? state.n : state.c);
+      const Vec3 est_w = frame.r * (base == Base::kWipe ? state.n : state.c);
       Vec3 f;
       const bool ok = StepTo(target, &f, out, est_w, ObjectJointValue());
       const Vec3 f_agent = frame.r.transpose() * f;
@@ -515,11 +521,11 @@ class TrialRunner {
       Vec3 s, tt, u;
       double pos_s = 0;
       const Vec3 tool = c_.ToolPose().pos;
-      if (base == "PR-PR") {
+      if (base == Base::kPrismatic) {
         s = frame.r * state.c;
         skills::Perpendiculars(s, &tt, &u);
         pos_s = (tool - tool0).dot(s);
-      } else if (base == "RV-RV") {
+      } else if (base == Base::kRevolute) {
         s = frame.r * state.c;
         u = axis_w;
         tt = u.cross(s).normalized();
@@ -544,15 +550,18 @@ class TrialRunner {
         out->failure = "safety stop |f| > " + std::to_string(static_cast<int>(agent->safety_stop_n)) + " N";
         break;
       }
+      // The reason text is formatted only when a penalty fired.
       const skills::Evaluation e =
-          skills::CheckStep(program, th, f, s, tt, u, pos_s, goal_s, tol_s, /*with_reason=*/true);
-      if (!e.penalty && base == "PC1-PC1" &&
+          skills::CheckStep(program, th, f, s, tt, u, pos_s, goal_s, tol_s, /*with_reason=*/false);
+      if (!e.penalty && base == Base::kWipe &&
           std::floor(std::fabs(f.dot(u) - cfg.target_force_n) / cfg.f_step_n) > cfg.f_max) {
         out->failure = "penalty: f_desk > f_max (F-u > delta-collision)";
         break;
       }
       if (e.penalty) {
-        out->failure = e.Reason();
+        out->failure =
+            skills::CheckStep(program, th, f, s, tt, u, pos_s, goal_s, tol_s, /*with_reason=*/true)
+                .Reason();
         break;
       }
       if (e.reward) {
@@ -565,7 +574,7 @@ class TrialRunner {
     const int n = std::max(1, out->steps);
     out->mean_abs_force_n = sum_abs / n;
     out->peak_force_n = peak;
-    if (base == "PC1-PC1") {
+    if (base == Base::kWipe) {
       out->force_rmse_n = std::sqrt(sq / n);
       out->settled_rmse_n = n_settled ? std::sqrt(sq_settled / n_settled)
                                       : std::numeric_limits<double>::quiet_NaN();
