@@ -11,6 +11,9 @@ packages=(
   libglfw3-dev liblodepng-dev xvfb xauth libgl1-mesa-dri libglx-mesa0
   python3-numpy python3-h5py python3-matplotlib
   ffmpeg  # skillagent run --video
+  nlohmann-json3-dev zlib1g-dev
+  openmpi-bin libopenmpi-dev  # mpirun -np N skillagent train (optional at build time)
+  clang  # libFuzzer targets (scripts/fuzz.sh)
 )
 
 missing=()
