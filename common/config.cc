@@ -1,5 +1,7 @@
 #include "common/config.h"
 
+#include "common/kill_point.h"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
@@ -72,23 +74,122 @@ std::string ReadFile(const std::string& path, const std::string& what, size_t ma
   return out;
 }
 
-void WriteFileAtomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
+namespace {
+std::string Reason(int err) { return std::strerror(err); }
+
+// Writes all of `data` to `fd` (a short write is retried; EINTR is not an error).
+bool WriteAll(int fd, const char* data, size_t size) {
   size_t done = 0;
-  while (done < content.size()) {
-    ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
     if (n < 0) {
-      ::close(fd);
-      throw InputError(path + ": write failed (" + std::strerror(errno) + ")");
+      if (errno == EINTR) continue;
+      return false;
+    }
+    if (n == 0) {
+      errno = EIO;
+      return false;
     }
     done += static_cast<size_t>(n);
   }
-  ::fsync(fd);
+  return true;
+}
+
+// fsync of a folder makes a rename in it durable. Filesystems that cannot sync a folder say
+// EINVAL (or EROFS on a read-only one, where nothing was renamed): not a failed write.
+void SyncFolder(const std::string& dir, const std::string& path) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw JobFailed(path + ": cannot open its folder to sync it (" + Reason(errno) + ")");
+  const int rc = ::fsync(fd);
+  const int err = errno;
   ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw InputError(path + ": rename failed (" + std::strerror(errno) + ")");
+  if (rc != 0 && err != EINVAL && err != EROFS)
+    throw JobFailed(path + ": cannot sync its folder " + dir + " (" + Reason(err) + ")");
+}
+
+constexpr char kTemporaryTag[] = ".tmp-";
+}  // namespace
+
+bool IsAtomicWriteTemporary(const std::string& name) {
+  const size_t tag = name.rfind(kTemporaryTag);
+  return name.size() > 1 && name[0] == '.' && tag != std::string::npos && tag > 1 &&
+         name.size() == tag + std::strlen(kTemporaryTag) + 6;
+}
+
+int RemoveAtomicWriteTemporaries(const std::string& dir) {
+  namespace fs = std::filesystem;
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (!e.is_regular_file(ec) || !IsAtomicWriteTemporary(e.path().filename().string())) continue;
+    if (fs::remove(e.path(), ec)) ++removed;
+  }
+  return removed;
+}
+
+std::string WriteTarget(const std::string& requested) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::symlink_status(requested, ec).type() != fs::file_type::symlink) return requested;
+  const std::string path = fs::weakly_canonical(requested, ec).string();
+  if (ec) throw JobFailed(requested + ": cannot resolve the symlink (" + ec.message() + ")");
+  return path;
+}
+
+void WriteFileAtomic(const std::string& requested, const std::string& content) {
+  namespace fs = std::filesystem;
+  // A symlink stays a link: its target is what gets written (rename would replace the link).
+  const std::string path = WriteTarget(requested);
+  const fs::path target(path);
+  const std::string dir =
+      target.parent_path().empty() ? std::string(".") : target.parent_path().string();
+  std::string name = ".";  // appended piecewise: GCC 12 warns (-Wrestrict) on "." + string
+  name += target.filename().string();
+  name += kTemporaryTag;
+  name += "XXXXXX";
+  std::string tmp = (fs::path(dir) / name).string();
+  const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
+  if (fd < 0)
+    throw JobFailed(path + ": cannot write (creating a temporary file in " + dir + ": " +
+                    Reason(errno) + ")");
+  // From here on a failure removes the temporary file; the old `path` is untouched.
+  auto fail = [&](const std::string& what, int err, bool close_fd) -> JobFailed {
+    if (close_fd) ::close(fd);
+    ::unlink(tmp.c_str());
+    return JobFailed(path + ": " + what + " (" + Reason(err) + ")");
+  };
+  // mkstemp makes 0600; a config or run file is 0644 (an existing file keeps its mode).
+  struct stat old {};
+  const mode_t mode = ::stat(path.c_str(), &old) == 0 ? (old.st_mode & 07777) : 0644;
+  if (::fchmod(fd, mode) != 0) throw fail("cannot set the mode of the new file", errno, true);
+  if (!WriteAll(fd, content.data(), content.size())) throw fail("write failed", errno, true);
+  KillPoint("write:written");
+  if (::fsync(fd) != 0) throw fail("fsync failed", errno, true);
+  if (::close(fd) != 0) throw fail("close failed", errno, false);
+  KillPoint("write:synced");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw fail("rename failed", errno, false);
+  KillPoint("write:renamed");
+  SyncFolder(dir, path);
+}
+
+void AppendToFile(const std::string& path, const std::string& text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw JobFailed(path + ": cannot append (" + Reason(errno) + ")");
+  auto fail = [&](const std::string& what, int err, bool close_fd) -> JobFailed {
+    if (close_fd) ::close(fd);
+    return JobFailed(path + ": " + what + " (" + Reason(err) + ")");
+  };
+  // Under a kill test the line goes in two writes with a kill point between them: the torn
+  // last line a crash can leave, which a resumed run must drop.
+  size_t first = text.size();
+  if (KillPointsArmed()) first = text.size() / 2;
+  if (!WriteAll(fd, text.data(), first)) throw fail("append failed", errno, true);
+  KillPoint("append:torn");
+  if (!WriteAll(fd, text.data() + first, text.size() - first))
+    throw fail("append failed", errno, true);
+  if (::fsync(fd) != 0) throw fail("fsync failed", errno, true);
+  if (::close(fd) != 0) throw fail("close failed", errno, false);
+  KillPoint("append:synced");
 }
 
 std::string SourceDir() {

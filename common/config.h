@@ -118,7 +118,27 @@ constexpr size_t kMaxConfigBytes = size_t{16} << 20;
 std::string ReadFile(const std::string& path, const std::string& what = "file",
                      size_t max_bytes = kMaxConfigBytes);
 
-/// Writes a file atomically (temporary file, fsync, rename).
+/// Writes a file atomically and durably: the content goes to a temporary file of a unique name
+/// in the same folder (mkstemp: `.<name>.tmp-XXXXXX`, so two writers never share one), which is
+/// fsynced, closed (with its error checked), renamed over `path`, and the folder is fsynced, so
+/// after a crash or power loss `path` holds the old or the new content, never a part. A symlink
+/// at `path` is kept and its target written. Any failure (read-only folder, full disk, ...) throws
+/// JobFailed naming the path and the system's reason, removes the temporary file and leaves the
+/// old file as it was.
 void WriteFileAtomic(const std::string& path, const std::string& content);
+
+/// The file WriteFileAtomic(path, ...) writes: `path`, or the final target if it is a symlink.
+std::string WriteTarget(const std::string& path);
+
+/// Appends `text` to an existing file (O_APPEND) and fsyncs it; JobFailed naming the path on any
+/// error (a short write, ENOSPC, EIO at close).
+void AppendToFile(const std::string& path, const std::string& text);
+
+/// True for a name WriteFileAtomic gives its temporary files (`.<name>.tmp-XXXXXX`).
+bool IsAtomicWriteTemporary(const std::string& filename);
+
+/// Removes the temporary files a killed WriteFileAtomic left in `dir` (not recursive). Only
+/// for a folder no other process writes (e.g. a run folder whose lock is held). Returns how many.
+int RemoveAtomicWriteTemporaries(const std::string& dir);
 
 }  // namespace sa
