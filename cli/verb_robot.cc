@@ -96,6 +96,7 @@ struct IkArgs {
   std::string quat;
   std::string seed;
   std::string mode = "global";
+  double dt_s = 0;
 };
 
 void RunIk(const RobotArgs& a, const IkArgs& k) {
@@ -107,7 +108,10 @@ void RunIk(const RobotArgs& a, const IkArgs& k) {
   Pose target_base;
   target_base.pos = Eigen::Vector3d(pos[0], pos[1], pos[2]);
   target_base.quat = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]);
-  if (target_base.quat.norm() < 1e-9) throw sa::InputError("--quat: zero quaternion");
+  // Refused, not solved for: Inf/NaN, a quaternion far from unit norm, a bad time step.
+  if (const std::string why = sa::robots::IkInputProblem(target_base, k.dt_s); !why.empty())
+    throw sa::InputError("robot ik --pos " + k.pos + " --quat " + k.quat + " --dt " +
+                         std::to_string(k.dt_s) + ": " + why);
   target_base.quat.normalize();
   Eigen::VectorXd seed = robot->home();
   if (!k.seed.empty())
@@ -115,7 +119,7 @@ void RunIk(const RobotArgs& a, const IkArgs& k) {
   IkSolver solver(robot);
   IkResult r;
   if (k.mode == "track")
-    solver.Track(robot->BaseToWorld(target_base), seed, 0.0, &r);
+    solver.Track(robot->BaseToWorld(target_base), seed, k.dt_s, &r);
   else
     solver.Solve(robot->BaseToWorld(target_base), seed, &r);
   std::cout << "status " << sa::robots::IkStatusName(r.status) << "  q " << Vec(r.q)
@@ -163,6 +167,8 @@ void SetupRobot(CLI::App& app) {
   ik->add_option("--seed-q", ik_k->seed, "Start configuration (default: home)");
   ik->add_option("--mode", ik_k->mode, "global (restarts) or track (one attempt from the seed)")
       ->check(CLI::IsMember({"global", "track"}));
+  ik->add_option("--dt", ik_k->dt_s,
+                 "track: time step (s); each joint stays within max_velocity * dt of the seed");
   ik->callback([ik_args, ik_k] { RunIk(*ik_args, *ik_k); });
 }
 

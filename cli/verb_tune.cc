@@ -121,8 +121,10 @@ void RunTune(const TuneArgs& a) {
     text = SetClassicalKey(text, pc1 ? "ki_m_per_n" : "lateral_gain_m_per_n", num(best->b));
     text = SetClassicalKey(text, "tuned", std::string("\"") + summary + "\"");
     envs::ParseEnvConfig(text, a.env);  // never write a config that does not read back
-    WriteFileAtomic(a.env, text);
-    std::fprintf(stderr, "tune: wrote the best gains to %s\n", a.env.c_str());
+    WriteFileAtomic(a.env, text);  // a symlinked config stays a link; its target is written
+    const std::string target = WriteTarget(a.env);
+    std::fprintf(stderr, "tune: wrote the best gains to %s%s\n", target.c_str(),
+                 target == a.env ? "" : (" (the target of " + a.env + ")").c_str());
   }
 }
 

@@ -9,9 +9,14 @@ namespace sa::envs {
 
 std::unique_ptr<Env> MakeContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base) {
   const std::string& s = cfg.common.skill;
-  if (s == "PR-PR") return std::make_unique<PrPrEnv>(cfg, base);
-  if (s == "RV-RV") return std::make_unique<RvRvEnv>(cfg, base);
-  if (s == "PC1-PC1") return std::make_unique<Pc1Pc1Env>(cfg, base);
+  try {
+    if (s == "PR-PR") return std::make_unique<PrPrEnv>(cfg, base);
+    if (s == "RV-RV") return std::make_unique<RvRvEnv>(cfg, base);
+    if (s == "PC1-PC1") return std::make_unique<Pc1Pc1Env>(cfg, base);
+  } catch (const ModelElementMissing& e) {  // an MJCF that does not fit the skill
+    throw InputError(cfg.common.model_path + ": does not fit the skill " + s + " (" + cfg.file +
+                     "): " + e.what());
+  }
   throw InputError(cfg.file + ": unknown skill '" + s + "'");
 }
 

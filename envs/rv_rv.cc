@@ -16,7 +16,7 @@ RvRvEnv::RvRvEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& bas
   door_body_ = BodyId(m, "door");
   grasp_eq_ = EqId(m, "grasp");
   const int hinge = mj_name2id(m, mjOBJ_JOINT, "hinge");
-  if (hinge < 0) throw InputError("model has no joint 'hinge'");
+  if (hinge < 0) throw ModelElementMissing("model has no joint 'hinge'");
   hinge_jnt_ = hinge;
   hinge_qpos_ = m->jnt_qposadr[hinge];
   hinge_dof_ = m->jnt_dofadr[hinge];

@@ -25,7 +25,7 @@ std::shared_ptr<mjModel> CopyModel(const mjModel* m) {
 
 namespace {
 int Require(int id, const char* kind, const char* name) {
-  if (id < 0) throw InputError(std::string("model has no ") + kind + " '" + name + "'");
+  if (id < 0) throw ModelElementMissing(std::string("model has no ") + kind + " '" + name + "'");
   return id;
 }
 }  // namespace
@@ -42,13 +42,14 @@ void Hand::Bind(const mjModel* m) {
   hand_body_ = BodyId(m, "hand");
   tool_body_ = BodyId(m, "tool");
   mocap_ = m->body_mocapid[BodyId(m, "target")];
-  if (mocap_ < 0) throw InputError("model body 'target' is not a mocap body");
+  if (mocap_ < 0) throw ModelElementMissing("model body 'target' is not a mocap body");
   ft_site_ = SiteId(m, "ft");
   force_adr_ = SensorAdr(m, "ft_force");
   torque_adr_ = SensorAdr(m, "ft_torque");
   grip_eq_ = EqId(m, "grip");
   const int jnt = m->body_jntadr[hand_body_];
-  if (jnt < 0 || m->jnt_type[jnt] != mjJNT_FREE) throw InputError("model body 'hand' needs a free joint");
+  if (jnt < 0 || m->jnt_type[jnt] != mjJNT_FREE)
+    throw ModelElementMissing("model body 'hand' needs a free joint");
   qpos_adr_ = m->jnt_qposadr[jnt];
   qvel_adr_ = m->jnt_dofadr[jnt];
 }

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "common/config.h"
 #include "physics/compliance.h"
 #include "skills/frames.h"
 
@@ -28,6 +29,14 @@ using physics::SetGeomContact;
 using physics::SetWeld;
 using physics::SolrefForStiffness;
 
+/// A model that lacks a body, geom, site, joint, equality or sensor the skill's env needs (an
+/// MJCF that does not fit the skill); MakeContactEnv adds the MJCF file and the skill.
+class ModelElementMissing : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// Element ids by name; ModelElementMissing ("model has no body 'door'") if absent.
 int BodyId(const mjModel* m, const char* name);
 int GeomId(const mjModel* m, const char* name);
 int SiteId(const mjModel* m, const char* name);

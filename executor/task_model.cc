@@ -177,7 +177,9 @@ std::vector<Eigen::Vector3d> ReadPositions(ConfigReader& r, const std::string& k
         throw InputError(at + "expected a number, got '" + (e[k].IsScalar() ? e[k].Scalar() : "") +
                          "'");
       }
-      if (!std::isfinite(p[k])) throw InputError(at + "must be finite");
+      if (!std::isfinite(p[k]))
+        throw InputError(Where(r.file(), e[k]) + ": key '" + path + "[" + std::to_string(i) +
+                         "]': must be a finite number (got '" + e[k].Scalar() + "')");
     }
     out.push_back(p);
   }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 
 namespace sa::robots {
 namespace {
@@ -22,6 +24,32 @@ constexpr int kStallWindow = 10;
 constexpr double kStallRatio = 0.8;
 
 }  // namespace
+
+bool IkInputValid(const Pose& target, double dt_s) {
+  const double n = target.quat.coeffs().norm();
+  return target.pos.allFinite() && target.quat.coeffs().allFinite() &&
+         std::abs(n - 1.0) <= kIkQuatNormTolerance && std::isfinite(dt_s) && dt_s >= 0;
+}
+
+std::string IkInputProblem(const Pose& target, double dt_s) {
+  std::ostringstream ss;
+  ss.precision(10);
+  const auto& p = target.pos;
+  const auto& q = target.quat;
+  if (!p.allFinite()) {
+    ss << "target position (" << p.x() << ", " << p.y() << ", " << p.z() << ") is not finite";
+  } else if (!q.coeffs().allFinite()) {
+    ss << "target quaternion (w, x, y, z) = (" << q.w() << ", " << q.x() << ", " << q.y() << ", "
+       << q.z() << ") is not finite";
+  } else if (std::abs(q.coeffs().norm() - 1.0) > kIkQuatNormTolerance) {
+    ss << "target quaternion (w, x, y, z) = (" << q.w() << ", " << q.x() << ", " << q.y() << ", "
+       << q.z() << ") is not a unit quaternion (norm " << q.coeffs().norm() << "; within "
+       << kIkQuatNormTolerance << " of 1 is normalised)";
+  } else if (!std::isfinite(dt_s) || dt_s < 0) {
+    ss << "time step " << dt_s << " s must be finite and >= 0 (0: no velocity limit)";
+  }
+  return ss.str();
+}
 
 const char* IkStatusName(IkStatus status) {
   switch (status) {
@@ -202,7 +230,7 @@ void IkSolver::RandomQ() {
 }
 
 bool IkSolver::SetTarget(const Pose& target_world, const Eigen::Ref<const Eigen::VectorXd>& seed,
-                         IkResult* out) {
+                         double dt_s, IkResult* out) {
   const auto& joints = robot_->joints();
   for (int i = 0; i < n_; ++i) {
     lower_[i] = joints[i].lower;
@@ -218,7 +246,7 @@ bool IkSolver::SetTarget(const Pose& target_world, const Eigen::Ref<const Eigen:
   best_rot_err_ = kInf;
   iterations_ = 0;
   if (out->q.size() != n_) out->q.resize(n_);
-  if (IsFinite(target_world)) return true;
+  if (IkInputValid(target_world, dt_s)) return true;
   out->q = q_;
   out->status = IkStatus::kUnreachable;
   out->pos_err_m = kInf;
@@ -245,7 +273,7 @@ void IkSolver::Finish(int attempts, IkResult* out) {
 
 void IkSolver::Solve(const Pose& target_world, const Eigen::Ref<const Eigen::VectorXd>& seed,
                      IkResult* out) {
-  if (!SetTarget(target_world, seed, out)) return;
+  if (!SetTarget(target_world, seed, 0.0, out)) return;
   Pose target{target_world.pos, target_world.quat.normalized()};
   int attempts = 1;
   bool converged = Run(target, options_.max_iterations, true).converged;
@@ -265,7 +293,7 @@ IkResult IkSolver::Solve(const Pose& target_world, const Eigen::Ref<const Eigen:
 
 void IkSolver::Track(const Pose& target_world, const Eigen::Ref<const Eigen::VectorXd>& seed,
                      double dt_s, IkResult* out) {
-  if (!SetTarget(target_world, seed, out)) return;
+  if (!SetTarget(target_world, seed, dt_s, out)) return;
   if (dt_s > 0) {
     const auto& joints = robot_->joints();
     for (int i = 0; i < n_; ++i) {

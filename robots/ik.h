@@ -13,12 +13,17 @@
 // step limit; and, for global solves, random restarts within the limits when an attempt stalls.
 //
 // Guarantees: the returned q is always finite and within the joint limits (also for unreachable
-// or non-finite targets); the status says whether the tolerance was met.
+// or invalid targets); the status says whether the tolerance was met. An invalid input (see
+// IkInputProblem: a non-finite position, a NaN or non-unit quaternion, a NaN, negative or
+// infinite time step) is never solved for: the status is kUnreachable with infinite errors and q
+// the seed clamped to the limits; callers that take the pose from a user refuse it first with
+// IkInputProblem's message.
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "robots/pose.h"
 #include "robots/robot.h"
@@ -34,6 +39,19 @@ enum class IkStatus {
 
 /// "converged", "max_iterations" or "unreachable".
 const char* IkStatusName(IkStatus status);
+
+/// A target quaternion's norm may differ from 1 by this much (rounding in a config or on the
+/// command line, e.g. 0.7071); it is normalised. Further off it is refused, not normalised.
+inline constexpr double kIkQuatNormTolerance = 1e-3;
+
+/// True when the solver can take `target` and `dt_s` (dt_s: Track's time step; 0 = none).
+/// Allocation-free (the tracking path calls it every step).
+bool IkInputValid(const Pose& target, double dt_s = 0);
+
+/// Why the solver would refuse `target` or `dt_s`, quoting the offending value ("" if it takes
+/// them): e.g. "position (inf, 0, 0.5) is not finite", "quaternion (2, 0, 0, 0) is not a unit
+/// quaternion (norm 2)", "time step -0.05 s must be finite and >= 0".
+std::string IkInputProblem(const Pose& target, double dt_s = 0);
 
 /// Result of a solve. `q` is finite and within limits whatever the status.
 struct IkResult {
@@ -97,8 +115,9 @@ class IkSolver {
   void Step(double lambda, bool posture);
   void RandomQ();
   void Finish(int attempts, IkResult* out);
+  // Starts a solve; false (and `out` filled as for an invalid input) if !IkInputValid.
   bool SetTarget(const Pose& target_world, const Eigen::Ref<const Eigen::VectorXd>& seed,
-                 IkResult* out);
+                 double dt_s, IkResult* out);
 
   std::shared_ptr<const Robot> robot_;
   const mjModel* m_;

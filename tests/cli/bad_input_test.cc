@@ -251,3 +251,109 @@ TEST_F(BadInput, SecondTrainingIntoTheSameFolderRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// An env config with its relative model path made absolute, so it can live in the test folder.
+std::string EnvCopy(const std::string& shipped, const std::string& name) {
+  std::string env = ReadText(kSrc + "/configs/envs/" + shipped);
+  env.replace(env.find("model: ../../"), 13, "model: " + kSrc + "/");
+  return Write(name, env);
+}
+
+// `tune --write` on a symlinked config keeps the link and writes its target (rename(2) of a
+// temporary file over the link used to replace the link by a plain file).
+TEST_F(BadInput, TuneWriteThroughASymlinkKeepsTheLink) {
+  fs::create_directories(g_dir / "real");
+  const std::string target = EnvCopy("pc1_pc1.yaml", "real/env.yaml");
+  const std::string before = ReadText(target);
+  const fs::path link = g_dir / "link.yaml";
+  fs::create_symlink(target, link);
+  const Result r = Cli("tune --env " + link.string() + " --episodes 1 --threads 1 --write", 120);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(link)) << "the link was replaced by a file";
+  EXPECT_EQ(fs::read_symlink(link), fs::path(target));
+  const std::string after = ReadText(target);
+  EXPECT_NE(after, before);
+  EXPECT_NE(after.find("  tuned: \"skillagent tune: "), std::string::npos) << after;
+  EXPECT_NE(r.err.find("wrote the best gains to " + target), std::string::npos) << r.err;
+  for (const auto& e : fs::directory_iterator(g_dir / "real"))
+    EXPECT_EQ(e.path().filename(), "env.yaml") << "left behind: " << e.path();
+}
+
+// A PR-PR policy has the RV-RV env's dimensions (7 observations, 6 actions): only its skill name
+// tells them apart, and it is refused by it.
+TEST_F(BadInput, PolicyOfAnotherSkillWithTheSameDimensionsRefused) {
+  const std::string policy = kSrc + "/models/policies/pr_pr.h5";
+  const Result r = Cli("eval --env " + kSrc + "/configs/envs/rv_rv.yaml --episodes 1 --policy " +
+                       policy);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(policy), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("PR-PR"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("RV-RV"), std::string::npos) << r.err;
+}
+
+// An env config whose MJCF lacks what its skill needs: the PR-PR scene (a drawer on a slide)
+// given to RV-RV (a door on a hinge) is refused naming the MJCF and the missing element.
+TEST_F(BadInput, MjcfThatDoesNotFitTheSkillRefused) {
+  std::string env = ReadText(EnvCopy("rv_rv.yaml", "rv_on_pr.yaml"));
+  const size_t at = env.find("models/training/rv_rv.xml");
+  ASSERT_NE(at, std::string::npos) << env;
+  env.replace(at, 25, "models/training/pr_pr.xml");
+  const std::string cfg = Write("rv_on_pr.yaml", env);
+  EXPECT_REFUSED(Cli("eval --env " + cfg + " --episodes 1"),
+                 kSrc + "/models/training/pr_pr.xml: does not fit the skill RV-RV (" + cfg +
+                     "): model has no ");
+
+  // The executor: a scene without the `work` site every scene carries.
+  std::string scene = ReadText(kSrc + "/models/scenes/whiteboard.xml");
+  const size_t work = scene.find("<site name=\"work\"");
+  ASSERT_NE(work, std::string::npos);
+  scene.replace(work, 17, "<site name=\"elsewhere\"");
+  const std::string scene_file = Write("whiteboard.xml", scene);
+  std::string task = ReadText(kSrc + "/configs/tasks/wipe.yaml");
+  task.replace(task.find("scene: ../../models/scenes/whiteboard.xml"), 41, "scene: " + scene_file);
+  const std::string task_file = Write("wipe.yaml", task);
+  EXPECT_REFUSED(Cli("run --task " + task_file + " --robot " + kSrc +
+                     "/configs/robots/fetch.yaml --agents classical --trials 1", 120),
+                 scene_file + ": no site named 'work'");
+}
+
+// IK input from the command line: Inf/NaN positions, NaN and non-unit quaternions, a bad time
+// step are refused (exit 2, quoting the value) instead of "did not converge" (exit 1).
+TEST_F(BadInput, IkInputsRefusedWithTheValue) {
+  const std::string ik = "robot ik --robot " + kSrc + "/configs/robots/fetch.yaml ";
+  EXPECT_REFUSED(Cli(ik + "--pos inf,0,0.5 --quat 1,0,0,0"),
+                 "target position (inf, 0, 0.5) is not finite");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,nan --quat 1,0,0,0"),
+                 "target position (0.6, 0, nan) is not finite");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat nan,0,0,0"),
+                 "target quaternion (w, x, y, z) = (nan, 0, 0, 0) is not finite");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 2,0,0,0"),
+                 "target quaternion (w, x, y, z) = (2, 0, 0, 0) is not a unit quaternion (norm 2;");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 0,0,0,0"), "is not a unit quaternion (norm 0;");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 1,0,0,0 --mode track --dt -0.05"),
+                 "time step -0.05 s must be finite and >= 0");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 1,0,0,0 --mode track --dt inf"),
+                 "time step inf s must be finite and >= 0");
+  // Rounded unit quaternions are normalised, not refused (0.7071^2 * 2 = 0.99998).
+  const Result ok = Cli(ik + "--pos 0.6,0,0.8 --quat 0.7071,0,0.7071,0 --mode track --dt 0.05");
+  EXPECT_NE(ok.code, 2) << ok.err;
+}
+
+// A task model's position that is not finite quotes the value at its line and column.
+TEST_F(BadInput, TaskPositionNotFiniteQuotesTheValue) {
+  std::string task = ReadText(kSrc + "/configs/tasks/wipe.yaml");
+  task.replace(task.find("scene: ../../"), 13, "scene: " + kSrc + "/");
+  const std::string from = "      - [-0.11, 0, -0.20]";
+  const size_t at = task.find(from);
+  ASSERT_NE(at, std::string::npos);
+  task.replace(at, from.size(), "      - [-0.11, .inf, -0.20]");
+  const std::string file = Write("inf_task.yaml", task);
+  const int line = static_cast<int>(std::count(task.begin(), task.begin() + at, '\n')) + 1;
+  EXPECT_REFUSED(Cli("task check --task " + file),
+                 file + ":" + std::to_string(line) + ":17: key 'tasks[2].hand_trajectory[0]': "
+                        "must be a finite number (got '.inf')");
+}
+
+}  // namespace
