@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "common/kill_point.h"
 #include "ppo/evaluate.h"
 
 namespace sa::ppo {
@@ -42,25 +44,68 @@ std::string Num(double v) {
   return b;
 }
 
-// Keeps the header and the rows up to `steps` (rows a killed run wrote after its last checkpoint
-// are dropped, so a resumed run's progress.csv matches an unbroken run's).
+// Keeps the header and the complete rows up to `steps`: rows a killed run wrote after its last
+// checkpoint are dropped, and so is a torn last line (no newline, or fewer columns than the
+// header), so a resumed run's progress.csv matches an unbroken run's row for row.
 void TrimProgress(const std::string& path, int64_t steps) {
-  std::ifstream in(path);
-  if (!in) return;
-  std::string line, out;
+  if (!fs::exists(path)) return;
+  const std::string text = ReadFile(path, "progress file", size_t{1} << 30);
+  std::string out;
+  size_t columns = 0;
   bool header = true;
-  while (std::getline(in, line)) {
+  for (size_t start = 0; start < text.size();) {
+    const size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // torn: the crash came before the newline
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    const size_t n = std::count(line.begin(), line.end(), ',') + 1;
     if (header) {
       out += line + "\n";
+      columns = n;
       header = false;
       continue;
     }
-    if (line.empty()) continue;
+    if (line.empty() || n != columns) continue;
     const int64_t s = std::atoll(line.substr(0, line.find(',')).c_str());
     if (s <= steps) out += line + "\n";
   }
   WriteFileAtomic(path, out);
 }
+
+// The live progress line: on a terminal one line rewritten in place ("\r"); otherwise (a log
+// file, a pipe) a newline-terminated line every `interval_s` seconds and at the last iteration.
+class ProgressPrinter {
+ public:
+  ProgressPrinter(bool enabled, double interval_s)
+      : enabled_(enabled), tty_(::isatty(2) == 1), interval_s_(interval_s) {}
+
+  void Print(const IterationStats& st, double rate, int64_t total_steps, double now) {
+    if (!enabled_) return;
+    const bool last = st.steps >= total_steps;
+    if (!tty_ && !last && printed_ && now - last_print_ < interval_s_) return;
+    const double eta = rate > 0 ? (total_steps - st.steps) / rate : 0;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%s%10lld steps %8.0f steps/s  return %8.3f  success %5.2f  kl %.4f  "
+                  "clip %.3f  ev %5.2f  ETA %5.0fs %s",
+                  tty_ ? "\r" : "", static_cast<long long>(st.steps), rate, st.ep_rew_mean,
+                  st.success_rate, st.approx_kl, st.clip_fraction, st.explained_variance, eta,
+                  tty_ ? "" : "\n");
+    std::cerr << line << std::flush;
+    printed_ = true;
+    last_print_ = now;
+  }
+  /// Ends the rewritten line on a terminal.
+  void Finish() const {
+    if (enabled_ && tty_ && printed_) std::cerr << "\n";
+  }
+
+ private:
+  bool enabled_, tty_;
+  double interval_s_;
+  bool printed_ = false;
+  double last_print_ = 0;
+};
 
 // The run folder's lock: an flock(2) on <out>/run.lock held for the run's lifetime, so a second
 // training into the same folder is refused at start instead of clobbering the checkpoints. The
@@ -137,6 +182,10 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   double wall_before = 0, rollout_s = 0, learn_s = 0;
   int64_t sample_epochs = 0;
 
+  // Temporary files of a write a crash interrupted (this run holds the folder: no one else writes).
+  RemoveAtomicWriteTemporaries(dir.string());
+  if (fs::is_directory(ck_dir)) RemoveAtomicWriteTemporaries(ck_dir.string());
+
   if (opt.resume) {
     if (!fs::exists(last_path))
       throw InputError(last_path + ": no checkpoint to resume from");
@@ -166,7 +215,11 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     if (fs::exists(last_path))
       throw InputError(opt.out_dir + ": the run folder already has a checkpoint; use --resume "
                        "or another --out");
-    fs::create_directories(ck_dir);
+    std::error_code ec;
+    fs::create_directories(ck_dir, ec);
+    if (ec)
+      throw JobFailed(ck_dir.string() + ": cannot create the checkpoint folder (" + ec.message() +
+                      ")");
     trainer.Start();
     std::string header;
     for (const char* c : kColumns) header += std::string(header.empty() ? "" : ",") + c;
@@ -193,6 +246,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     d.PutF64("run/rollout_s", rollout_s);
     d.PutF64("run/learn_s", learn_s);
     d.PutU64("run/sample_epochs", static_cast<uint64_t>(sample_epochs));
+    KillPoint(kind == "best" ? "save:best" : "save:last");
     d.Write(path);
   };
   EvalSummary last_eval;
@@ -207,6 +261,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   };
 
   RunResult result;
+  ProgressPrinter progress(opt.progress_line, opt.progress_interval_s);
   double recent_t = Now();
   int64_t recent_steps = trainer.steps();
   double rate = 0;
@@ -214,6 +269,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   try {
     while (trainer.steps() < cfg.total_steps) {
       IterationStats st = trainer.Iterate();
+      KillPoint("iteration:done");
       rollout_s += st.rollout_s;
       learn_s += st.learn_s;
       sample_epochs += st.sample_epochs;
@@ -244,18 +300,9 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
               << Num(last_eval.success_rate);
         else
           row << ",,,";
-        std::ofstream(csv_path, std::ios::app) << row.str() << "\n";
+        AppendToFile(csv_path, row.str() + "\n");
       }
-      if (opt.progress_line) {
-        const double eta = rate > 0 ? (cfg.total_steps - st.steps) / rate : 0;
-        char line[256];
-        std::snprintf(line, sizeof line,
-                      "\r%10lld steps %8.0f steps/s  return %8.3f  success %5.2f  kl %.4f  "
-                      "clip %.3f  ev %5.2f  ETA %5.0fs ",
-                      static_cast<long long>(st.steps), rate, st.ep_rew_mean, st.success_rate,
-                      st.approx_kl, st.clip_fraction, st.explained_variance, eta);
-        std::cerr << line << std::flush;
-      }
+      progress.Print(st, rate, cfg.total_steps, now);
       const bool stop = opt.stop && opt.stop->load();
       if (evaluated || stop || ++since_ckpt >= cfg.checkpoint_every_iterations) {
         save(last_path, "last");
@@ -267,12 +314,12 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
       }
     }
   } catch (const Diverged& e) {
-    if (opt.progress_line) std::cerr << "\n";
+    progress.Finish();
     throw Diverged(std::string("training diverged: ") + e.what() + "; the last good checkpoint " +
                    (fs::exists(last_path) ? "is " + last_path : std::string("does not exist")) +
                    " (not overwritten)");
   }
-  if (opt.progress_line) std::cerr << "\n";
+  progress.Finish();
   if (!result.interrupted) {
     evaluate();
     save(last_path, "last");

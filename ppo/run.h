@@ -11,6 +11,9 @@
 //                          evaluation, on stop and at the end)
 //   checkpoints/best.ckpt  the state with the best evaluation mean reward so far
 //   summary.json           at the end (or on stop)
+// Every file is written with WriteFileAtomic (durable, never partial) and progress rows with
+// AppendToFile; a resume drops rows past the checkpoint and a torn last row, and removes the
+// temporary files a killed write left.
 //   run.lock               flock(2)-locked while a training runs in the folder (holds its pid);
 //                          a second training into the folder is refused at start (InputError)
 #pragma once
@@ -29,6 +32,7 @@ struct RunOptions {
   int threads = 2;
   bool resume = false;
   bool progress_line = true;               // live line on stderr
+  double progress_interval_s = 10;         // when stderr is not a terminal: a line this often
   const std::atomic<bool>* stop = nullptr;  // checked after every iteration (Ctrl-C)
   std::string version = "0.1.0";
   std::string env_config_yaml;             // resolved env config, saved in the run and checkpoints

@@ -1,8 +1,6 @@
 // End-to-end trainer tests on the toy env: learning happens, thread-count bit-identity, resume
-// bit-identity, stop-and-save, kill -9 safety, divergence, corrupt checkpoints.
+// bit-identity, stop-and-save, divergence, corrupt checkpoints (kill -9: kill_test.cc).
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,7 +20,6 @@
 #include "ppo/trainer.h"
 #include "toy_env.h"
 
-extern char** environ;
 
 namespace sa::ppo {
 namespace {
@@ -287,67 +284,7 @@ TEST(Checkpoint, CorruptFilesAreRejected) {
   }
 }
 
-// The child half of the kill -9 test: trains "forever", checkpointing every iteration.
-TEST(KillChild, TrainUntilKilled) {
-  const char* dir = std::getenv("SA_PPO_KILL_CHILD_DIR");
-  if (!dir) GTEST_SKIP() << "only run as the child of KillNine.ResumeWorksAfterSigkill";
-  TrainConfig c = ToyConfig();
-  c.total_steps = 1'000'000'000;
-  RunOptions o;
-  o.progress_line = false;
-  o.out_dir = dir;
-  o.resume = fs::exists(std::string(dir) + "/checkpoints/last.ckpt");
-  o.threads = 1;
-  RunTraining(c, Toy(), o);
-}
-
-TEST(KillNine, ResumeWorksAfterSigkill) {
-  const std::string dir = TempDir("kill");
-  std::string self = fs::read_symlink("/proc/self/exe").string();
-  const std::string last = dir + "/checkpoints/last.ckpt";
-  uint64_t prev_steps = 0;
-  for (int round = 0; round < 4; ++round) {
-    std::string env_var = "SA_PPO_KILL_CHILD_DIR=" + dir;
-    std::vector<std::string> env_s;
-    for (char** e = environ; *e; ++e) env_s.push_back(*e);
-    env_s.push_back(env_var);
-    std::vector<char*> envp;
-    for (auto& s : env_s) envp.push_back(s.data());
-    envp.push_back(nullptr);
-    std::string filter = "--gtest_filter=KillChild.TrainUntilKilled";
-    char* argv[] = {self.data(), filter.data(), nullptr};
-    pid_t pid;
-    ASSERT_EQ(posix_spawn(&pid, self.c_str(), nullptr, nullptr, argv, envp.data()), 0);
-    // Wait for progress beyond the previous checkpoint, then kill at a pseudo-random moment.
-    auto t0 = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      try {
-        if (fs::exists(last) && CheckpointData::Read(last).GetU64("state/steps") > prev_steps)
-          break;
-      } catch (const InputError&) {
-        ADD_FAILURE() << "a partial checkpoint was visible";
-      }
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(3 + 17 * round));
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status));
-    CheckpointData d = CheckpointData::Read(last);  // never partial or corrupt
-    EXPECT_GT(d.GetU64("state/steps"), prev_steps);
-    prev_steps = d.GetU64("state/steps");
-  }
-  // Resume in-process from what the last kill left and train two more iterations.
-  TrainConfig c = ToyConfig();
-  c.total_steps = static_cast<int64_t>(prev_steps) + 1024;
-  RunOptions o;
-  o.progress_line = false;
-  o.out_dir = dir;
-  o.resume = true;
-  o.threads = 1;
-  EXPECT_EQ(RunTraining(c, Toy(), o).steps, c.total_steps);
-}
+// kill -9 at every point of the write window: tests/ppo/kill_test.cc.
 
 }  // namespace
 }  // namespace sa::ppo
