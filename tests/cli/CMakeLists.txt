@@ -8,3 +8,7 @@ if(TARGET sa_executor)
   target_link_libraries(shipped_configs_test PRIVATE sa_executor)
   target_compile_definitions(shipped_configs_test PRIVATE SA_HAVE_EXECUTOR=1)
 endif()
+
+# Environment faults (read-only folder, full disk) and SIGINT/SIGTERM through the command line.
+sa_test(cli_reliability_test reliability_test.cc LIBS sa_ppo)
+add_dependencies(cli_reliability_test skillagent)
