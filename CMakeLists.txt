@@ -29,7 +29,7 @@ if(SA_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
 
-# One library target per component folder (DESIGN.md). Headers are included by their path
+# One library target per component folder (docs/architecture.md). Headers are included by their path
 # from the repository root, e.g. #include "envs/vec_env.h".
 function(sa_library name)
   add_library(${name} ${ARGN})

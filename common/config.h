@@ -1,4 +1,4 @@
-// Strict YAML configuration reading (DESIGN.md habit 3): plain structs with defaults, every
+// Strict YAML configuration reading (docs/architecture.md habit 3): plain structs with defaults, every
 // unknown key, wrong type or out-of-range value is an error naming file:line:column and the key path.
 #pragma once
 

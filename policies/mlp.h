@@ -1,5 +1,5 @@
 // The MLP forward kernel shared by the trainer (acting) and the inference runtime, so trainer and
-// runtime compute the same numbers by construction (DESIGN.md). No MuJoCo, no trainer code here.
+// runtime compute the same numbers by construction (docs/architecture.md). No MuJoCo, no trainer code here.
 //
 // Numerics (what "the same numbers" means): every dense layer computes, for each output j,
 //   y[j] = (((b[j] + W[j,0] x[0]) + W[j,1] x[1]) + ...) + W[j,in-1] x[in-1]

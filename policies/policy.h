@@ -1,5 +1,5 @@
 // The inference runtime: an immutable Policy loaded once from a policy file (HDF5, format in
-// docs/policy-format.md) and shared by threads, and a per-thread PolicyWorkspace (DESIGN.md habit
+// docs/policy-format.md) and shared by threads, and a per-thread PolicyWorkspace (docs/architecture.md habit
 // 1). Act() allocates nothing (load phase vs run phase, habit 2). No MuJoCo, no trainer code.
 //
 // The deterministic action, computed in double in exactly this order (a trainer checkpoint's

@@ -1,4 +1,4 @@
-// A small, portable, serialisable random generator for the trainer (DESIGN.md habit 5: no global
+// A small, portable, serialisable random generator for the trainer (docs/architecture.md habit 5: no global
 // RNG). xoshiro256** seeded by SplitMix64; Gaussian samples by Box-Muller with no cached spare, so
 // the whole state is four 64-bit words.
 #pragma once

@@ -1,4 +1,4 @@
-// The training configuration (configs/train/*.yaml), read strictly (DESIGN.md habit 3).
+// The training configuration (configs/train/*.yaml), read strictly (docs/architecture.md habit 3).
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 // A robot: its MuJoCo model and the adapter facts the IK needs (which joints carry the hand, their
 // limits, the tool site, the home posture), loaded from configs/robots/<name>.yaml.
 //
-// Model/Data split (DESIGN.md habit 1): a Robot is immutable after loading and shared by threads
+// Model/Data split (docs/architecture.md habit 1): a Robot is immutable after loading and shared by threads
 // through std::shared_ptr<const Robot>; each thread owns its mjData and its IkSolver (robots/ik.h).
 // Nothing above robots/ needs joint names: callers pass hand poses in the world frame and receive
 // joint targets as a vector ordered like joints().
