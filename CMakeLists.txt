@@ -10,12 +10,23 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SA_OPENMP "Parallelise env stepping and training with OpenMP" ON)
-option(SA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SA_SANITIZE "Build with AddressSanitizer and UBSan, every finding fatal" OFF)
+option(SA_FUZZ "Build the libFuzzer targets in fuzz/ (needs CMAKE_CXX_COMPILER=clang++)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
 if(SA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize-recover=all: a UBSan finding aborts the test instead of printing and going on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_definitions(SA_SANITIZED_BUILD=1)
+endif()
+if(SA_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets link libFuzzer's main (fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_definitions(SA_SANITIZED_BUILD=1)
 endif()
 
 find_package(mujoco REQUIRED)
@@ -23,11 +34,16 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)  # CRC-32 of policy files (policies/checksum.cc)
 find_package(GTest REQUIRED)
 find_package(glfw3 QUIET)
 if(SA_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
+
+# The version of project() above, the one place it is written: #include "sa_version.h" (SA_VERSION).
+configure_file(common/version.h.in ${PROJECT_BINARY_DIR}/generated/sa_version.h @ONLY)
+include_directories(${PROJECT_BINARY_DIR}/generated)
 
 # One library target per component folder (docs/architecture.md). Headers are included by their path
 # from the repository root, e.g. #include "envs/vec_env.h".
@@ -51,6 +67,10 @@ foreach(dir IN LISTS SA_COMPONENTS)
   endif()
 endforeach()
 add_subdirectory(cli)
+
+if(SA_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -6,6 +6,7 @@
 
 #include "cli/verb.h"
 #include "common/config.h"
+#include "sa_version.h"
 
 namespace sa::cli {
 
@@ -36,7 +37,7 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
 int main(int argc, char** argv) {
   CLI::App app{"skillagent: train, evaluate, export and run force-feedback skill agents"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "skillagent 0.1.0");
+  app.set_version_flag("--version", "skillagent " SA_VERSION);
   auto verbs = sa::cli::VerbRegistry();
   std::sort(verbs.begin(), verbs.end(), [](auto& a, auto& b) { return a.name < b.name; });
   // A name "parent child" (e.g. "bench env") nests the verb under the parent subcommand.

@@ -1,13 +1,12 @@
 // `skillagent bench policy --policy FILE.h5 [--json FILE]`: latency of one Policy::Act call
 // (median, p99), allocations per call, and the arithmetic bound of the matrix products.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <dlfcn.h>
 #include <iostream>
 #include <memory>
-#include <new>
 #include <random>
 
 #include "cli/verb.h"
@@ -15,26 +14,17 @@
 #include "common/json.h"
 #include "policies/policy.h"
 
-// Allocation counting for this benchmark: a replacement global operator new that counts calls
-// on the calling thread. It is weak, so any other replacement elsewhere in the binary wins
-// without a link error; the benchmark then detects that counting is off and reports null.
+// Allocation counting: the shipped binary keeps the standard allocator. The counter
+// (tests/support/alloc_counter.h) is a benchmark library preloaded into the process,
+//   LD_PRELOAD=build/tests/support/libsa_alloc_counter_preload.so skillagent bench policy ...
+// which counts every malloc/calloc/realloc/aligned allocation and operator new; this verb finds it
+// by name and otherwise reports allocations as not measured.
 namespace {
-thread_local uint64_t g_new_calls = 0;
+using AllocationCounter = uint64_t (*)();
+AllocationCounter FindAllocationCounter() {
+  return reinterpret_cast<AllocationCounter>(dlsym(RTLD_DEFAULT, "sa_allocation_count"));
 }
-__attribute__((weak)) void* operator new(std::size_t n) {
-  ++g_new_calls;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-__attribute__((weak)) void* operator new[](std::size_t n) {
-  ++g_new_calls;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-__attribute__((weak)) void operator delete(void* p) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete[](void* p) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+}  // namespace
 
 namespace {
 
@@ -105,13 +95,21 @@ void RunBench(const BenchArgs& a) {
               << " ns, p99 " << p99s.back() << " ns, back-to-back mean " << mean << " ns\n";
   }
 
-  // Allocations per call (operator new), with a self-check that counting is live.
-  const uint64_t n0 = g_new_calls;
-  for (int i = 0; i < 10000; ++i) policy->Act(&ref[size_t(i % nref) * o], ws, action.data());
-  const uint64_t allocs = g_new_calls - n0;
-  auto* probe = new std::vector<double>(1);
-  const bool counting = g_new_calls > n0 + allocs;
-  delete probe;
+  // Allocations in 10000 calls (every allocation function, all threads), with a self-check that
+  // the counter sees an allocation.
+  const int64_t alloc_calls = 10000;
+  const AllocationCounter count = FindAllocationCounter();
+  int64_t allocs = -1;
+  if (count != nullptr) {
+    const uint64_t n0 = count();
+    for (int64_t i = 0; i < alloc_calls; ++i)
+      policy->Act(&ref[size_t(i % nref) * o], ws, action.data());
+    allocs = static_cast<int64_t>(count() - n0);
+    auto probe = std::make_unique<std::vector<double>>(1);
+    if (count() == n0 + allocs) throw JobFailed("bench policy: the preloaded allocation counter "
+                                                "did not see an allocation");
+  }
+  const bool counting = allocs >= 0;
 
   // Arithmetic bound: multiply-adds of the matrix products at the kernel's measured peak.
   int64_t macs = 0, tanh_count = 0, weight_bytes = 0;
@@ -134,9 +132,11 @@ void RunBench(const BenchArgs& a) {
               median, p99, a.repeats, static_cast<long long>(a.calls), timer_ns);
   std::printf("  back-to-back mean %.0f ns per call\n", Percentile(means, 0.5));
   if (counting)
-    std::printf("  allocations per call: %.4f\n", double(allocs) / 10000);
+    std::printf("  allocations: %lld in %lld calls\n", static_cast<long long>(allocs),
+                static_cast<long long>(alloc_calls));
   else
-    std::printf("  allocations per call: not measured (operator new is replaced elsewhere)\n");
+    std::printf("  allocations: not measured (run with LD_PRELOAD=<build>/tests/support/"
+                "libsa_alloc_counter_preload.so)\n");
   std::printf("  arithmetic bound: %lld multiply-adds at %.1f per ns (%s kernel, %d lanes) = "
               "%.0f ns (+%lld tanh); median is %.1fx the bound; weights %lld bytes\n",
               static_cast<long long>(macs), peak, policies::internal::KernelPath().c_str(),
@@ -173,7 +173,9 @@ void RunBench(const BenchArgs& a) {
     j["p99_ns"] = p99;
     j["mean_back_to_back_ns"] = Percentile(means, 0.5);
     j["timer_overhead_ns"] = timer_ns;
-    j["allocations_per_call"] = counting ? Json(double(allocs) / 10000) : Json();
+    // Exact integers: "allocations": 0 means none in "allocation_calls" calls (null: not measured).
+    j["allocations"] = counting ? Json(allocs) : Json();
+    j["allocation_calls"] = alloc_calls;
     j["multiply_adds"] = static_cast<int64_t>(macs);
     j["tanh_per_call"] = static_cast<int64_t>(tanh_count);
     j["weight_bytes"] = static_cast<int64_t>(weight_bytes);

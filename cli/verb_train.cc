@@ -14,6 +14,7 @@
 #include "envs/factory.h"
 #include "ppo/run.h"
 #include "ppo/train_config.h"
+#include "sa_version.h"
 
 namespace {
 
@@ -41,7 +42,7 @@ void Run(const Opts& o) {
   ro.resume = o.resume;
   ro.progress_line = !o.quiet;
   ro.stop = &g_stop;
-  ro.version = "0.1.0";
+  ro.version = SA_VERSION;
   sa::envs::EnvConfig env = sa::envs::LoadEnvConfig(cfg.env);
   if (cfg.env_max_error_deg >= 0) env.common.max_error_deg = cfg.env_max_error_deg;
   ro.env_config_yaml = sa::envs::EnvConfigToYaml(env);  // what the policy was trained on

@@ -4,12 +4,13 @@
 #include <iostream>
 
 #include "cli/verb.h"
+#include "sa_version.h"
 
 namespace {
 void SetupVersion(CLI::App& app) {
   auto* cmd = app.add_subcommand("version", "Print the versions of skillagent and MuJoCo");
   cmd->callback([] {
-    std::cout << "skillagent 0.1.0, MuJoCo " << mj_versionString() << "\n";
+    std::cout << "skillagent " SA_VERSION ", MuJoCo " << mj_versionString() << "\n";
   });
 }
 }  // namespace

@@ -1,28 +1,12 @@
 #include "policies/checksum.h"
 
-#include <array>
+#include <zlib.h>
 
 namespace sa::policies {
-namespace {
-
-std::array<uint32_t, 256> MakeTable() {
-  std::array<uint32_t, 256> t{};
-  for (uint32_t i = 0; i < 256; ++i) {
-    uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[i] = c;
-  }
-  return t;
-}
-
-}  // namespace
 
 uint32_t Crc32(const void* data, size_t n, uint32_t crc) {
-  static const std::array<uint32_t, 256> table = MakeTable();
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  uint32_t c = crc ^ 0xFFFFFFFFu;
-  for (size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xFF] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
+  // zlib's crc32_z continues from a previous value the same way (0 starts) and takes a size_t.
+  return static_cast<uint32_t>(crc32_z(crc, static_cast<const Bytef*>(data), n));
 }
 
 }  // namespace sa::policies

@@ -1,5 +1,5 @@
 // CRC-32 (IEEE 802.3, the polynomial of zlib and PNG), used by policy files for the weights
-// checksum and the whole-file checksum; Python's zlib.crc32 computes the same value.
+// checksum and the whole-file checksum: zlib's crc32, so Python's zlib.crc32 gives the same value.
 #pragma once
 
 #include <cstddef>

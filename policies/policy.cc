@@ -7,6 +7,7 @@
 
 #include "common/config.h"
 #include "policies/checksum.h"
+#include "sa_version.h"
 
 namespace sa::policies {
 namespace {
@@ -167,7 +168,7 @@ PolicyData RandomPolicyData(int obs_dim, const std::vector<int>& hidden, int act
   }
   d.train_config_yaml = "# random weights, seed " + std::to_string(seed) + "\n";
   d.seed = seed;
-  d.producer = "skillagent 0.1.0";
+  d.producer = "skillagent " SA_VERSION;
   d.source = "random";
   FillDefaults(d);
   return d;

@@ -47,7 +47,7 @@ struct PolicyData {
   std::string env_config_yaml;          // resolved environment config (YAML text), may be empty
   int64_t train_steps = 0;              // environment steps trained
   uint64_t seed = 0;                    // training seed
-  std::string producer;                 // producing version, e.g. "skillagent 0.1.0"
+  std::string producer;                 // producing version, "skillagent " SA_VERSION
   std::string source;                   // what it was exported from, e.g. "checkpoint best"
   std::string command;                  // the command that trained it (may be empty)
   // Reference set: n rows of observations and the actions the trainer computed for them.

@@ -24,6 +24,7 @@
 #include "common/json.h"
 #include "ppo/train_config.h"
 #include "ppo/trainer.h"
+#include "sa_version.h"
 
 namespace sa::ppo {
 
@@ -34,7 +35,7 @@ struct RunOptions {
   bool progress_line = true;               // live line on stderr
   double progress_interval_s = 10;         // when stderr is not a terminal: a line this often
   const std::atomic<bool>* stop = nullptr;  // checked after every iteration (Ctrl-C)
-  std::string version = "0.1.0";
+  std::string version = SA_VERSION;
   std::string env_config_yaml;             // resolved env config, saved in the run and checkpoints
 };
 

@@ -1,11 +1,35 @@
 #!/usr/bin/env bash
 # The project's test command: set-up, configure, build (Release, warnings on), run the tests.
+#   scripts/test.sh [ctest args]             the suite in build/ (BUILD_DIR overrides)
+#   scripts/test.sh --sanitize [ctest args]  the whole suite again under AddressSanitizer +
+#                                            UndefinedBehaviorSanitizer (-fno-sanitize-recover=all,
+#                                            leak checking on) in build-asan/ (CI: .ci/run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+sanitize=0
+if [[ ${1:-} == --sanitize ]]; then
+  sanitize=1
+  shift
+fi
 scripts/setup.sh
-build=${BUILD_DIR:-build}
 # Idle OpenMP threads that spin starve the working ones when the two vCPUs are shared.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+if (( sanitize )); then
+  build=${BUILD_DIR:-build-asan}
+  # -g1: line numbers in the reports. MuJoCo, OpenMP, HDF5 and yaml-cpp come from Debian,
+  # uninstrumented; findings inside them are suppressed by name in tests/sanitizers/ (none of
+  # the project's own code is).
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSA_SANITIZE=ON \
+    -DCMAKE_CXX_FLAGS=-g1 -DCMAKE_C_FLAGS=-g1 >/dev/null
+  supp=$PWD/tests/sanitizers
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp}
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$supp/lsan.supp:print_suppressions=0}
+  timeout=1800
+else
+  build=${BUILD_DIR:-build}
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  timeout=300
+fi
 cmake --build "$build" -j "$(nproc)"
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 300 "$@"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout "$timeout" "$@"

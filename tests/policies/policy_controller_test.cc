@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "tests/policies/alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 
 namespace sa::policies {
 namespace {

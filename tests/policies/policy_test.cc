@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "common/config.h"
-#include "tests/policies/alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 
 namespace sa::policies {
 namespace {

@@ -1,1 +1,2 @@
-sa_test(robots_test model_test.cc ik_test.cc config_test.cc ur5e_dh_test.cc alloc_counter.cc LIBS sa_robots)
+sa_test(robots_test model_test.cc ik_test.cc config_test.cc ur5e_dh_test.cc
+        LIBS sa_robots sa_alloc_counter)

@@ -6,7 +6,7 @@
 
 #include "robots/ik.h"
 #include "robots/robot.h"
-#include "tests/robots/alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 
 namespace sa::robots {
 namespace {
@@ -229,12 +229,12 @@ TEST(Ik, SolvingDoesNotAllocate) {
     }
     IkResult r;
     solver.Track(targets[0], seeds[0], 0.0, &r);  // sizes r.q
-    const long before = sa::testing::AllocationCount();
+    const uint64_t before = sa::testing::AllocationCount();
     for (int s = 0; s < 20; ++s) {
       solver.Track(targets[s], seeds[s], 0.01, &r);
       solver.Solve(targets[s], seeds[s], &r);
     }
-    EXPECT_EQ(sa::testing::AllocationCount() - before, 0) << config;
+    EXPECT_EQ(sa::testing::AllocationCount() - before, 0u) << config;
   }
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/policies/alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 
 namespace sa::skills {
 namespace {

@@ -10,18 +10,7 @@
 #include <string>
 
 #include "skills/taxonomy.h"
-
-// Counts heap allocations, to prove Evaluate() allocates nothing (DESIGN.md habit 2).
-// (GCC cannot see that these operators pair malloc with free and warns; they do.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/support/alloc_counter.h"
 
 namespace sa::skills {
 namespace {
@@ -275,12 +264,13 @@ TEST(Evaluate, AllocatesNothing) {
   Measurements m = InContact();
   m.drag_minus_n[1] = 25;
   int fired = 0;
-  const long before = g_allocations.load();
+  // Evaluate() runs every control step: it allocates nothing.
+  const uint64_t before = sa::testing::AllocationCount();
   for (int step = 0; step < 200; ++step) {
     m.after_transition = step % 2;
     for (const RewardProgram& p : programs) fired += Evaluate(p, th, m).penalty;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(sa::testing::AllocationCount() - before, 0u);
   EXPECT_GT(fired, 0);
 }
 
