@@ -516,6 +516,11 @@ ConfigReader ConfigReader::ChildAt(const std::string& key, size_t i) {
 void ConfigReader::CheckUsed(const YAML::Node& node, const std::string& path) const {
   if (node.IsMap()) {
     for (const auto& kv : node) {
+      // A list or mapping used as a key ("? [a, b]: 1", "{a: 1}: 2") has no name to check.
+      if (!kv.first.IsScalar())
+        throw InputError(Where(file_, kv.first) + ": a key" +
+                         (path.empty() ? std::string() : " under '" + path + "'") +
+                         " is a list or mapping; keys are plain names");
       std::string key = kv.first.as<std::string>();
       std::string p = path.empty() ? key : path + "." + key;
       if (!used_->count(p))

@@ -181,12 +181,13 @@ CheckpointData CheckpointData::Parse(const std::string& s, const std::string& fi
     const uint64_t n = c.Take<uint64_t>();
     if (r.type == 1 || r.type == 2) {
       if (n > (s.size() - c.pos) / 8) throw InputError(file + ": checkpoint is truncated");
+      // An empty record has no data() to copy into (memcpy's pointers must not be null).
       if (r.type == 1) {
         r.f64.resize(n);
-        std::memcpy(r.f64.data(), s.data() + c.pos, n * 8);
+        if (n > 0) std::memcpy(r.f64.data(), s.data() + c.pos, n * 8);
       } else {
         r.u64.resize(n);
-        std::memcpy(r.u64.data(), s.data() + c.pos, n * 8);
+        if (n > 0) std::memcpy(r.u64.data(), s.data() + c.pos, n * 8);
       }
       c.pos += n * 8;
     } else if (r.type == 3) {

@@ -55,6 +55,16 @@ TEST(ConfigReader, WrongTypeAndRange) {
   EXPECT_NE(e.find("must be one of {a, b}"), std::string::npos) << e;
 }
 
+// Found by fuzz_env_config: a list or mapping as a key escaped as yaml-cpp's BadConversion
+// (the CLI's exit 1) instead of a refusal naming the line.
+TEST(ConfigReader, ListOrMappingAsKeyRefused) {
+  auto read = [](ConfigReader& r) { r.Child("sim").Int("substeps", 1); };
+  EXPECT_EQ(ErrorOf("sim:\n  ? [substeps]: 10\n", read),
+            "test.yaml:2:5: a key under 'sim' is a list or mapping; keys are plain names");
+  EXPECT_EQ(ErrorOf("{a: 1}: 2\n", [](ConfigReader&) {}),
+            "test.yaml:1:1: a key is a list or mapping; keys are plain names");
+}
+
 TEST(ConfigReader, MalformedYamlHasPosition) {
   std::string e = ErrorOf("a: [1, 2\nb: 3\n", [](ConfigReader&) {});
   EXPECT_NE(e.find("test.yaml:"), std::string::npos) << e;

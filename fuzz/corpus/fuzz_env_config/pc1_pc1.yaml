@@ -1,0 +1,43 @@
+# PC1-PC1 (wipe), paper section 4.2-4.3. Units in key names.
+skill: PC1-PC1
+model: ../../models/training/pc1_pc1.xml
+sim:
+  timestep_s: 0.005
+  substeps: 10
+episode:
+  max_steps: 80          # t_max
+  step_m: 0.005
+  ramp_steps: 3
+  settle_s: 0.15
+hand:
+  weld_stiffness_n_per_m: 5000
+  weld_damping_ratio_s: 0.02
+  wrist_stiffness_nm_per_rad: 1250
+  impedance_d: 0.9
+contact:
+  stiffness_n_per_m: [3000, 8000]     # a soft wiping pad
+  damping_ratio_s: 0.002
+  friction: [0.2, 0.4]
+observation:
+  noise_floor_n: 0.5
+  f_step_n: 1.0
+  # The paper's observation plus the previous 2 (observation, action) pairs: the policy can then
+  # integrate like the PI (memoryless: rmse 1.3x the PI's; 1 step: 1.1-1.3x; 2: 0.96-1.05x).
+  history_steps: 2
+randomisation:
+  max_error_deg: 10
+  surface_tilt_deg: [0, 10]
+  initial_force_n: [1, 4]
+thresholds:
+  delta_zero_n: 0.5       # F-u below: detached
+  delta_collision_n: 26   # informational: f_desk > f_max is the paper's overforce test
+  safety_stop_n: 400
+  target_force_n: 10      # f_c
+  f_max: 15
+  reward_force_error: normal_floor   # f_desk of F-u - f_c (paper's text); "paper": of |df|
+action:
+  dn_max_m: 0.003
+classical:
+  kp_m_per_n: 0.0002
+  ki_m_per_n: 2e-05
+  tuned: "skillagent tune: 20 candidates x 200 episodes, seed 777: success 1.000, force_rmse_n 0.991"

@@ -1,0 +1,41 @@
+# PR-PR (peg in channel / drawer on rails), paper section 4.2-4.3. Units in key names.
+skill: PR-PR
+model: ../../models/training/pr_pr.xml
+sim:
+  timestep_s: 0.005
+? substeps: 10           # control period 50 ms: >= half the hand-weld natural period (97 ms)
+episode:
+  max_steps: 40          # fixed-length episodes (paper: "terminated after the predefined duration")
+  max_st: 0.005
+  ramp_steps: 3
+  settle_s: 0.1
+hand:
+  weld_stiffness_n_per_m: 5000
+  weld_damping_ratio_s: 0.02
+  wrist_stiffness_nm_per_rad: 1250
+  impedance_d: 0.9
+contact:
+  stiffness_n_per_m: [10000, 30000]   # per contact point
+  damping_ratio_s: 0.002
+  friction: [0.2, 0.4]
+observation:
+  noise_floor_n: 0.5
+  f_step_n: 1.0
+randomisation:
+  max_error_deg: 15
+  axis_tilt_deg: [0, 10]
+  clearance_m: [0, 0.001]
+thresholds:
+  delta_zero_n: 0.5
+  delta_collision_n: 20
+  safety_stop_n: 400
+  goal_fraction: 0.9
+action:
+  mode: direction_and_yield   # or direction_only (the paper's exact action space)
+  dc_max: 0.05
+  yield_max_m: 0.005
+classical:
+  direction_gain: 0.02
+  lateral_gain_m_per_n: 0.0002
+  dead_band_n: 0.5
+  tuned: "skillagent tune: 16 candidates x 200 episodes, seed 777: successÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿÿ 1.000, mean_abs_force_n 0.848"
