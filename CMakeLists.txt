@@ -40,6 +40,11 @@ find_package(glfw3 QUIET)
 if(SA_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
+# MPI is optional: without it `train` and `sweep` run on one process (ppo/dist.h).
+option(SA_MPI "Data-parallel training and sweeps over MPI ranks when MPI is found" ON)
+if(SA_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # The version of project() above, the one place it is written: #include "sa_version.h" (SA_VERSION).
 configure_file(common/version.h.in ${PROJECT_BINARY_DIR}/generated/sa_version.h @ONLY)

@@ -12,6 +12,7 @@
 #include "common/config.h"
 #include "common/json.h"
 #include "envs/factory.h"
+#include "ppo/dist.h"
 #include "ppo/run.h"
 #include "ppo/train_config.h"
 #include "sa_version.h"
@@ -34,13 +35,16 @@ void Run(const Opts& o) {
   if (o.seed >= 0) cfg.seed = static_cast<uint64_t>(o.seed);
   if (o.total_steps > 0) cfg.total_steps = o.total_steps;
   if (o.threads < 1) throw sa::InputError("--threads must be >= 1");
+  // Under mpirun every rank trains its block of the envs and shards; rank 0 writes the run folder.
+  sa::ppo::Dist& dist = sa::ppo::World();
   sa::ppo::RunOptions ro;
+  ro.dist = &dist;
   ro.out_dir = o.out.empty()
                    ? "runs/" + std::filesystem::path(o.config).stem().string()
                    : o.out;
   ro.threads = o.threads;
   ro.resume = o.resume;
-  ro.progress_line = !o.quiet;
+  ro.progress_line = !o.quiet && dist.root();
   ro.stop = &g_stop;
   ro.version = SA_VERSION;
   sa::envs::EnvConfig env = sa::envs::LoadEnvConfig(cfg.env);
@@ -57,21 +61,42 @@ void Run(const Opts& o) {
   sigaction(SIGINT, &sa_new, nullptr);
   sigaction(SIGTERM, &sa_new, nullptr);
 
-  if (!o.quiet)
+  if (!o.quiet && dist.root())
     std::cerr << "training " << o.config << " seed " << cfg.seed << " for " << cfg.total_steps
-              << " steps on " << o.threads << " threads -> " << ro.out_dir
-              << (o.resume ? " (resuming)" : "") << "\n";
+              << " steps on " << (dist.size() > 1 ? std::to_string(dist.size()) + " ranks x " : "")
+              << o.threads << " threads -> " << ro.out_dir << (o.resume ? " (resuming)" : "")
+              << "\n";
   sa::ppo::RunResult r = sa::ppo::RunTraining(cfg, factory, ro);
   signal(SIGINT, SIG_DFL);
   signal(SIGTERM, SIG_DFL);
   if (r.interrupted)
     std::cerr << "interrupted at " << r.steps << " steps: saved " << ro.out_dir
               << "/checkpoints/last.ckpt; continue with --resume\n";
+  if (!dist.root()) return;
   sa::Json& s = r.summary;
   std::printf("run %s: %lld steps in %.1f s (%.0f steps/s)\n", ro.out_dir.c_str(),
               static_cast<long long>(r.steps), r.wall_s, r.steps_per_s);
   std::printf("final eval: %s\n", s["final_eval"].Dump(-1).c_str());
   if (!o.json.empty()) sa::WriteJson(o.json, s);
+}
+
+// Alone, errors leave through main (exit 2 bad input, 1 failed job). In an MPI job a rank that
+// fails ends the whole job with that code (MPI_Abort), naming the rank; the others would wait in
+// the next exchange for ever. A rank killed outright is reported by mpirun, which ends the job.
+void RunOnEveryRank(const Opts& o) {
+  sa::ppo::Dist& dist = sa::ppo::World();
+  if (dist.size() == 1) return Run(o);
+  const auto fail = [&](const char* what, int code) {
+    std::fprintf(stderr, "skillagent train: rank %d of %d: %s\n", dist.rank(), dist.size(), what);
+    dist.Abort(code);
+  };
+  try {
+    Run(o);
+  } catch (const sa::InputError& e) {
+    fail(e.what(), 2);
+  } catch (const std::exception& e) {
+    fail(e.what(), 1);
+  }
 }
 
 void SetupTrain(CLI::App& app) {
@@ -86,7 +111,7 @@ void SetupTrain(CLI::App& app) {
   cmd->add_flag("--resume", o->resume, "continue from the run folder's last checkpoint");
   cmd->add_flag("--quiet", o->quiet, "no progress line");
   cmd->add_option("--json", o->json, "write summary.json's content to FILE ('-' for stdout)");
-  cmd->callback([o] { Run(*o); });
+  cmd->callback([o] { RunOnEveryRank(*o); });
 }
 
 }  // namespace

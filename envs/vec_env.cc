@@ -18,8 +18,8 @@ uint64_t EpisodeSeed(uint64_t seed, uint64_t env_index, uint64_t episode) {
   return SplitMix64(SplitMix64(SplitMix64(seed) ^ env_index) ^ episode);
 }
 
-VecEnv::VecEnv(std::vector<std::unique_ptr<Env>> envs, int threads)
-    : envs_(std::move(envs)), threads_(std::max(1, threads)) {
+VecEnv::VecEnv(std::vector<std::unique_ptr<Env>> envs, int threads, int first_index)
+    : envs_(std::move(envs)), threads_(std::max(1, threads)), first_(first_index) {
   results_.resize(envs_.size());
   metrics_.resize(envs_.size());
 }
@@ -32,7 +32,7 @@ void VecEnv::Reset(uint64_t seed, double* obs) {
 #ifdef SA_HAVE_OPENMP
 #pragma omp parallel for num_threads(threads_) schedule(static)
 #endif
-  for (int i = 0; i < n; ++i) envs_[i]->Reset(EpisodeSeed(seed, i, 0), obs + i * od);
+  for (int i = 0; i < n; ++i) envs_[i]->Reset(EpisodeSeed(seed, first_ + i, 0), obs + i * od);
 }
 
 void VecEnv::Step(const double* actions, double* obs, double* rewards, uint8_t* terminated,
@@ -54,7 +54,7 @@ void VecEnv::Step(const double* actions, double* obs, double* rewards, uint8_t* 
       metrics_[i] = envs_[i]->Metrics();
       hist.clear();
       ++state_.episode[i];
-      envs_[i]->Reset(EpisodeSeed(state_.seed, i, state_.episode[i]), obs + i * od);
+      envs_[i]->Reset(EpisodeSeed(state_.seed, first_ + i, state_.episode[i]), obs + i * od);
     }
   }
   if (finished) {
@@ -73,7 +73,7 @@ void VecEnv::RestoreState(const VecEnvState& state, double* obs) {
 #pragma omp parallel for num_threads(threads_) schedule(static)
 #endif
   for (int i = 0; i < n; ++i) {
-    envs_[i]->Reset(EpisodeSeed(state_.seed, i, state_.episode[i]), obs + i * od);
+    envs_[i]->Reset(EpisodeSeed(state_.seed, first_ + i, state_.episode[i]), obs + i * od);
     const std::vector<double>& hist = state_.actions[i];
     for (size_t s = 0; s + ad <= hist.size(); s += ad) envs_[i]->Step(hist.data() + s, obs + i * od);
   }

@@ -23,7 +23,9 @@ struct VecEnvState {
 
 class VecEnv {
  public:
-  VecEnv(std::vector<std::unique_ptr<Env>> envs, int threads);
+  /// `first_index`: the global index of envs[0] when this VecEnv steps one block of a larger
+  /// set (a rank of an MPI training, ppo/dist.h): env i draws its episodes as env first_index + i.
+  VecEnv(std::vector<std::unique_ptr<Env>> envs, int threads, int first_index = 0);
 
   int size() const { return static_cast<int>(envs_.size()); }
   const EnvSpec& spec() const { return envs_[0]->spec(); }
@@ -47,6 +49,7 @@ class VecEnv {
  private:
   std::vector<std::unique_ptr<Env>> envs_;
   int threads_;
+  int first_;
   VecEnvState state_;
   std::vector<StepResult> results_;
   std::vector<EpisodeMetrics> metrics_;

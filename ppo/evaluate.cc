@@ -12,7 +12,7 @@ namespace sa::ppo {
 
 std::vector<envs::EpisodeMetrics> RunEpisodes(std::vector<std::unique_ptr<envs::Env>>& envs,
                                               const policies::Controller& controller, uint64_t seed,
-                                              int episodes) {
+                                              int episodes, int first_episode) {
   std::vector<envs::EpisodeMetrics> out(episodes);
   const int workers = static_cast<int>(envs.size());
   std::vector<std::unique_ptr<policies::Controller>> ctrls;
@@ -33,7 +33,7 @@ std::vector<envs::EpisodeMetrics> RunEpisodes(std::vector<std::unique_ptr<envs::
 #pragma omp for schedule(dynamic)
 #endif
     for (int j = 0; j < episodes; ++j) {
-      env.Reset(envs::EpisodeSeed(seed, 0, j), obs.data());
+      env.Reset(envs::EpisodeSeed(seed, 0, uint64_t(first_episode) + j), obs.data());
       c.Reset();
       const int limit = env.spec().max_steps > 0 ? 4 * env.spec().max_steps : 1 << 20;
       for (int t = 0; t < limit; ++t) {

@@ -1,6 +1,7 @@
 #include "ppo/learner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 
@@ -44,13 +45,20 @@ double ClippedSurrogate(double advantage, double ratio, double clip, double* dlo
   return -s2;
 }
 
-Learner::Learner(const ParamLayout& layout, int max_batch, int shards, int threads)
-    : layout_(layout), max_batch_(max_batch), threads_(std::max(1, threads)) {
+Learner::Learner(const ParamLayout& layout, int max_batch, int shards, int threads, Dist* dist)
+    : layout_(layout),
+      max_batch_(max_batch),
+      threads_(std::max(1, threads)),
+      dist_(dist ? dist : &SingleProcess()) {
   shards = std::max(1, std::min(shards, max_batch));
   ws_.resize(shards);
+  grads_.resize(layout.size + kStats, shards);
+  sum_.resize(layout.size + kStats);
   const int m = (max_batch + shards - 1) / shards;
   const NetShape& s = layout.shape;
-  for (Shard& w : ws_) {
+  for (int k = 0; k < shards; ++k) {
+    Shard& w = ws_[k];
+    w.grad = grads_.col(k).data();
     w.x.resize(s.obs_dim, m);
     w.a.resize(s.act_dim, m);
     for (const auto& l : layout.actor) w.ha.emplace_back(l.out, m);
@@ -61,7 +69,6 @@ Learner::Learner(const ParamLayout& layout, int max_batch, int shards, int threa
     w.adv.resize(m);
     w.ret.resize(m);
     w.inv_std.resize(s.act_dim);
-    w.grad.resize(layout.size);
   }
 }
 
@@ -117,7 +124,7 @@ void Learner::RunShard(Shard& s, const double* params, const RolloutView& data, 
   }
   const Eigen::MatrixXd& mu = s.ha.back();
   auto dmu = s.d0.topLeftCorner(ad, m);
-  double* g_log_std = s.grad.data() + layout_.log_std;
+  double* g_log_std = s.grad + layout_.log_std;
   for (int k = 0; k < ad; ++k) g_log_std[k] = 0;
   double pg = 0, kl = 0, clipped = 0;
   for (int j = 0; j < m; ++j) {
@@ -142,7 +149,7 @@ void Learner::RunShard(Shard& s, const double* params, const RolloutView& data, 
       dmu(k, j) = g * z * s.inv_std[k];
     }
   }
-  Backward(layout_.actor, s.ha, s, m, params, s.grad.data());
+  Backward(layout_.actor, s.ha, s, m, params, s.grad);
 
   // Value head: vf_coef * mean (V - R)^2.
   const Eigen::MatrixXd& v = s.hc.back();
@@ -153,11 +160,12 @@ void Learner::RunShard(Shard& s, const double* params, const RolloutView& data, 
     vs += e * e;
     dv(0, j) = 2.0 * cfg.vf_coef * e * inv_batch;
   }
-  Backward(layout_.critic, s.hc, s, m, params, s.grad.data());
-  s.pg_sum = pg;
-  s.v_sum = vs;
-  s.kl_sum = kl;
-  s.clip_count = clipped;
+  Backward(layout_.critic, s.hc, s, m, params, s.grad);
+  double* stats = s.grad + layout_.size;
+  stats[0] = pg;
+  stats[1] = vs;
+  stats[2] = kl;
+  stats[3] = clipped;
 }
 
 LossStats Learner::LossAndGradient(const double* params, const RolloutView& data, const int* idx,
@@ -175,26 +183,29 @@ LossStats Learner::LossAndGradient(const double* params, const RolloutView& data
     adv_inv_std = 1.0 / (std::sqrt(var / (n - 1)) + 1e-8);
   }
   const double inv_batch = 1.0 / n;
+  // This rank's contiguous block of the shards (all of them on one process).
+  const Block mine = BlockOf(shards, dist_->rank(), dist_->size());
+  const int local = mine.size();
 #ifdef SA_HAVE_OPENMP
-#pragma omp parallel for num_threads(std::min(threads_, shards)) schedule(static) if (threads_ > 1)
+#pragma omp parallel for num_threads(std::max(1, std::min(threads_, local))) schedule(static) if (threads_ > 1)
 #endif
-  for (int s = 0; s < shards; ++s) {
+  for (int j = 0; j < local; ++j) {
+    const int s = mine.lo + j;
     const int lo = static_cast<int>(int64_t{n} * s / shards);
     const int hi = static_cast<int>(int64_t{n} * (s + 1) / shards);
     RunShard(ws_[s], params, data, idx + lo, hi - lo, inv_batch, adv_mean, adv_inv_std, cfg);
   }
-  // Fixed-order reduction.
-  Eigen::Map<Eigen::VectorXd> g(grad, layout_.size);
-  g = ws_[0].grad;
+  // Fixed-order reduction: shard 0 + shard 1 + ..., the same bits whichever rank holds a shard.
+  const double t0 = std::chrono::duration<double>(
+      std::chrono::steady_clock::now().time_since_epoch()).count();
+  const int len = layout_.size + kStats;
+  dist_->SumItemsInOrder(grads_.data() + size_t(mine.lo) * len, shards, len, sum_.data());
+  comm_s_ += std::chrono::duration<double>(
+                 std::chrono::steady_clock::now().time_since_epoch()).count() - t0;
+  std::copy(sum_.data(), sum_.data() + layout_.size, grad);
   LossStats st;
-  double pg = ws_[0].pg_sum, vs = ws_[0].v_sum, kl = ws_[0].kl_sum, cl = ws_[0].clip_count;
-  for (int s = 1; s < shards; ++s) {
-    g += ws_[s].grad;
-    pg += ws_[s].pg_sum;
-    vs += ws_[s].v_sum;
-    kl += ws_[s].kl_sum;
-    cl += ws_[s].clip_count;
-  }
+  const double* tail = sum_.data() + layout_.size;
+  const double pg = tail[0], vs = tail[1], kl = tail[2], cl = tail[3];
   const int ad = layout_.shape.act_dim;
   double entropy = 0;
   for (int k = 0; k < ad; ++k) {

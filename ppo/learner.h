@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ppo/dist.h"
 #include "ppo/model.h"
 
 namespace sa::ppo {
@@ -48,8 +49,12 @@ double ClippedSurrogate(double advantage, double ratio, double clip, double* dlo
 class Learner {
  public:
   /// `max_batch`: largest minibatch; `shards`: fixed number of gradient shards (>= 1);
-  /// `threads`: OpenMP threads over shards. Allocates all workspaces here.
-  Learner(const ParamLayout& layout, int max_batch, int shards, int threads);
+  /// `threads`: OpenMP threads over shards. With a process group of several ranks (ppo/dist.h)
+  /// each rank computes its contiguous block of the shards and the shard gradients are summed in
+  /// shard order across ranks (Dist::SumItemsInOrder), so the gradient is the same bits for any
+  /// ranks x threads. Allocates all workspaces here.
+  Learner(const ParamLayout& layout, int max_batch, int shards, int threads,
+          Dist* dist = nullptr);
   ~Learner();  // out of line: the workspaces are freed by the code that allocated them
   Learner(const Learner&) = delete;
   Learner& operator=(const Learner&) = delete;
@@ -64,6 +69,8 @@ class Learner {
 
   const ParamLayout& layout() const { return layout_; }
   int shards() const { return static_cast<int>(ws_.size()); }
+  /// Seconds spent exchanging shard gradients between ranks so far (0 on one process).
+  double comm_seconds() const { return comm_s_; }
 
  private:
   struct Shard {
@@ -72,7 +79,7 @@ class Learner {
     Eigen::MatrixXd d0, d1;                     // backward deltas (max_width x m)
     Eigen::VectorXd logp_old, adv, ret;         // m
     Eigen::VectorXd inv_std;                    // act_dim
-    Eigen::VectorXd grad;                       // layout.size
+    double* grad = nullptr;                     // layout.size, a column of grads_
     double pg_sum = 0, v_sum = 0, kl_sum = 0, clip_count = 0;
   };
   void RunShard(Shard& s, const double* params, const RolloutView& data, const int* idx, int m,
@@ -83,8 +90,15 @@ class Learner {
 
   ParamLayout layout_;
   int max_batch_;
+  static constexpr int kStats = 4;  // per-shard sums after the gradient: pg, value, kl, clip
   int threads_;
+  Dist* dist_;
   std::vector<Shard> ws_;
+  // One column per shard: the gradient (layout.size) then pg, value, kl and clip sums, so that a
+  // rank's block of shards is one contiguous piece for the exchange.
+  Eigen::MatrixXd grads_;
+  Eigen::VectorXd sum_;  // the shard-order sum of grads_' columns
+  double comm_s_ = 0;
 };
 
 /// Scales `grad` so that its L2 norm is at most `max_norm` (coefficient max/(norm + 1e-6), as

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "common/kill_point.h"
@@ -172,24 +173,33 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   const std::string best_path = (ck_dir / "best.ckpt").string();
   const std::string csv_path = (dir / "progress.csv").string();
   const std::string train_yaml = cfg.ToYaml();
+  // MPI (ppo/dist.h): every rank trains, rank 0 alone holds the folder and writes its files.
+  Dist& dist = opt.dist ? *opt.dist : SingleProcess();
+  const bool root = dist.root();
   // First of all: nothing of the folder is read or written unless this run holds it.
-  const RunFolderLock lock(dir);
+  std::optional<RunFolderLock> lock;
+  if (root) lock.emplace(dir);
 
-  Trainer trainer(cfg, make_envs, opt.threads);
+  Trainer trainer(cfg, make_envs, opt.threads, &dist);
   trainer.set_metadata(train_yaml, opt.env_config_yaml, opt.version);
   double best_eval = -std::numeric_limits<double>::infinity();
   int64_t next_eval = cfg.eval_every_steps > 0 ? cfg.eval_every_steps : -1;
-  double wall_before = 0, rollout_s = 0, learn_s = 0;
+  double wall_before = 0, rollout_s = 0, learn_s = 0, comm_s = 0;
   int64_t sample_epochs = 0;
 
   // Temporary files of a write a crash interrupted (this run holds the folder: no one else writes).
-  RemoveAtomicWriteTemporaries(dir.string());
-  if (fs::is_directory(ck_dir)) RemoveAtomicWriteTemporaries(ck_dir.string());
+  if (root) RemoveAtomicWriteTemporaries(dir.string());
+  if (root && fs::is_directory(ck_dir)) RemoveAtomicWriteTemporaries(ck_dir.string());
 
   if (opt.resume) {
-    if (!fs::exists(last_path))
-      throw InputError(last_path + ": no checkpoint to resume from");
-    CheckpointData d = CheckpointData::Read(last_path);
+    // Rank 0 reads the checkpoint and sends it to the others (no shared file system needed).
+    std::string bytes;
+    if (root) {
+      if (!fs::exists(last_path)) throw InputError(last_path + ": no checkpoint to resume from");
+      bytes = CheckpointData::Read(last_path).Serialize();
+    }
+    dist.Broadcast(&bytes);
+    CheckpointData d = CheckpointData::Parse(bytes, last_path);
     // The config must be the checkpoint's, except the step budget.
     TrainConfig saved_budget = cfg;
     auto strip = [](const std::string& y) {
@@ -210,7 +220,9 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     rollout_s = d.GetF64("run/rollout_s");
     learn_s = d.GetF64("run/learn_s");
     sample_epochs = static_cast<int64_t>(d.GetU64("run/sample_epochs"));
-    TrimProgress(csv_path, trainer.steps());
+    if (root) TrimProgress(csv_path, trainer.steps());
+  } else if (!root) {
+    trainer.Start();
   } else {
     if (fs::exists(last_path))
       throw InputError(opt.out_dir + ": the run folder already has a checkpoint; use --resume "
@@ -225,13 +237,14 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     for (const char* c : kColumns) header += std::string(header.empty() ? "" : ",") + c;
     WriteFileAtomic(csv_path, header + "\n");
   }
-  WriteFileAtomic((dir / "config.yaml").string(), train_yaml);
-  WriteFileAtomic((dir / "env_config.yaml").string(), opt.env_config_yaml);
-  {
+  if (root) {
+    WriteFileAtomic((dir / "config.yaml").string(), train_yaml);
+    WriteFileAtomic((dir / "env_config.yaml").string(), opt.env_config_yaml);
     Json r = Json::MakeObject();
     r["seed"] = cfg.seed;
     r["version"] = opt.version;
     r["threads"] = opt.threads;
+    r["ranks"] = dist.size();
     r["config"] = cfg.file;
     r["env_config"] = cfg.env;
     WriteFileAtomic((dir / "run.json").string(), r.Dump() + "\n");
@@ -247,7 +260,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     d.PutF64("run/learn_s", learn_s);
     d.PutU64("run/sample_epochs", static_cast<uint64_t>(sample_epochs));
     KillPoint(kind == "best" ? "save:best" : "save:last");
-    d.Write(path);
+    if (root) d.Write(path);
   };
   EvalSummary last_eval;
   bool have_eval = false;
@@ -272,6 +285,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
       KillPoint("iteration:done");
       rollout_s += st.rollout_s;
       learn_s += st.learn_s;
+      comm_s += st.comm_s;
       sample_epochs += st.sample_epochs;
       bool evaluated = false;
       if (next_eval > 0 && st.steps >= next_eval) {
@@ -287,7 +301,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
       }
       recent_t = now;
       recent_steps = st.steps;
-      {
+      if (root) {
         std::ostringstream row;
         const double v[] = {double(st.steps), double(st.iterations), rate, elapsed,
                             st.ep_rew_mean, st.ep_len_mean, st.success_rate, st.approx_kl,
@@ -302,8 +316,9 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
           row << ",,,";
         AppendToFile(csv_path, row.str() + "\n");
       }
-      progress.Print(st, rate, cfg.total_steps, now);
-      const bool stop = opt.stop && opt.stop->load();
+      if (root) progress.Print(st, rate, cfg.total_steps, now);
+      // A stop requested on any rank stops every rank after this same iteration.
+      const bool stop = dist.AnyTrue(opt.stop && opt.stop->load());
       if (evaluated || stop || ++since_ckpt >= cfg.checkpoint_every_iterations) {
         save(last_path, "last");
         since_ckpt = 0;
@@ -337,11 +352,13 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   s["env_steps_per_s"] = trainer.steps() / std::max(rollout_s, 1e-9);
   s["learner_samples_per_s"] = sample_epochs / std::max(learn_s, 1e-9);
   s["threads"] = opt.threads;
+  s["ranks"] = dist.size();
+  s["comm_s"] = comm_s;
   s["best_eval_mean_reward"] = best_eval;
   s["final_eval"] = have_eval ? EvalJson(last_eval) : Json();
   s["last_checkpoint"] = last_path;
   s["best_checkpoint"] = fs::exists(best_path) ? Json(best_path) : Json();
-  WriteFileAtomic((dir / "summary.json").string(), s.Dump() + "\n");
+  if (root) WriteFileAtomic((dir / "summary.json").string(), s.Dump() + "\n");
   result.steps = trainer.steps();
   result.wall_s = wall;
   result.steps_per_s = trainer.steps() / std::max(wall, 1e-9);

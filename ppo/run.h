@@ -37,6 +37,7 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;  // checked after every iteration (Ctrl-C)
   std::string version = SA_VERSION;
   std::string env_config_yaml;             // resolved env config, saved in the run and checkpoints
+  Dist* dist = nullptr;                    // the ranks of an MPI job (ppo/dist.h); null: one process
 };
 
 struct RunResult {

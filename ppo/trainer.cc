@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 #include "ppo/evaluate.h"
@@ -22,6 +23,42 @@ bool AllFinite(const double* x, size_t n) {
     if (!std::isfinite(x[i])) return false;
   return true;
 }
+// Appends/reads raw values to/from a byte string (the per-rank pieces of a checkpoint's env state).
+template <typename T>
+void PutRaw(std::string* out, const T* x, size_t n) {
+  out->append(reinterpret_cast<const char*>(x), sizeof(T) * n);
+}
+template <typename T>
+void GetRaw(const std::string& in, size_t* at, T* x, size_t n) {
+  if (*at + sizeof(T) * n > in.size()) throw JobFailed("a rank's env state is short");
+  std::memcpy(x, in.data() + *at, sizeof(T) * n);
+  *at += sizeof(T) * n;
+}
+// An episode's metrics as numbers (for the exchange of evaluation episodes between ranks; the
+// failure text stays on the rank that ran it).
+constexpr int kMetricLen = 10;
+void PackMetrics(const envs::EpisodeMetrics& m, double* x) {
+  const double v[kMetricLen] = {double(m.success),     double(m.steps),
+                                m.episode_return,       m.mean_abs_force_n,
+                                m.peak_force_n,         m.error_angle_deg,
+                                m.final_dir_error_deg,  m.force_rmse_n,
+                                double(m.detached),     double(m.overforce)};
+  std::copy(v, v + kMetricLen, x);
+}
+envs::EpisodeMetrics UnpackMetrics(const double* x) {
+  envs::EpisodeMetrics m;
+  m.success = x[0] != 0;
+  m.steps = static_cast<int>(x[1]);
+  m.episode_return = x[2];
+  m.mean_abs_force_n = x[3];
+  m.peak_force_n = x[4];
+  m.error_angle_deg = x[5];
+  m.final_dir_error_deg = x[6];
+  m.force_rmse_n = x[7];
+  m.detached = x[8] != 0;
+  m.overforce = x[9] != 0;
+  return m;
+}
 std::string Join(const std::vector<std::string>& v) {
   std::string s;
   for (size_t i = 0; i < v.size(); ++i) s += (i ? "\n" : "") + v[i];
@@ -29,16 +66,25 @@ std::string Join(const std::vector<std::string>& v) {
 }
 }  // namespace
 
-Trainer::Trainer(TrainConfig cfg, EnvFactory make_envs, int threads)
-    : cfg_(std::move(cfg)), make_envs_(std::move(make_envs)), threads_(std::max(1, threads)) {
-  vec_ = std::make_unique<envs::VecEnv>(make_envs_(cfg_.n_envs), threads_);
+Trainer::Trainer(TrainConfig cfg, EnvFactory make_envs, int threads, Dist* dist)
+    : cfg_(std::move(cfg)),
+      make_envs_(std::move(make_envs)),
+      threads_(std::max(1, threads)),
+      dist_(dist ? dist : &SingleProcess()) {
+  if (cfg_.n_envs < dist_->size())
+    throw InputError((cfg_.file.empty() ? std::string("train config") : cfg_.file) +
+                     ": n_envs (" + std::to_string(cfg_.n_envs) + ") is less than the " +
+                     std::to_string(dist_->size()) + " ranks; every rank steps at least one env");
+  local_ = BlockOf(cfg_.n_envs, dist_->rank(), dist_->size());
+  vec_ = std::make_unique<envs::VecEnv>(make_envs_(local_.size()), threads_, local_.lo);
   const envs::EnvSpec& sp = vec_->spec();
   NetShape shape;
   shape.obs_dim = sp.obs_dim;
   shape.act_dim = sp.act_dim;
   shape.hidden = cfg_.hidden;
   layout_ = ParamLayout(shape);
-  learner_ = std::make_unique<Learner>(layout_, cfg_.batch_size, cfg_.grad_shards, threads_);
+  learner_ =
+      std::make_unique<Learner>(layout_, cfg_.batch_size, cfg_.grad_shards, threads_, dist_);
   params_ = Eigen::VectorXd::Zero(layout_.size);
   grad_ = Eigen::VectorXd::Zero(layout_.size);
   adam_.eps = cfg_.adam_eps;
@@ -65,6 +111,14 @@ Trainer::Trainer(TrainConfig cfg, EnvFactory make_envs, int threads)
   perm_.resize(N);
   ws_actor_.resize(E);
   ws_critic_.resize(E);
+  const int L = local_.size();
+  loc_obs_.resize(size_t(L) * od);
+  loc_final_.resize(size_t(L) * od);
+  loc_rew_.resize(L);
+  loc_term_.resize(L);
+  loc_trunc_.resize(L);
+  rec_local_.resize(size_t(L) * (ad + 2 * od + 9));
+  rec_all_.resize(size_t(E) * (ad + 2 * od + 9));
   norm_.enabled = cfg_.norm_obs;
   norm_.clip = cfg_.clip_obs;
   norm_.epsilon = cfg_.norm_epsilon;
@@ -92,7 +146,8 @@ void Trainer::Start() {
   learner_rng_.Seed(envs::EpisodeSeed(cfg_.seed, ~0ULL, 2));
   steps_ = iterations_ = n_updates_ = 0;
   ep_info_.clear();
-  vec_->Reset(cfg_.seed, obs_raw_.data());
+  vec_->Reset(cfg_.seed, loc_obs_.data());
+  dist_->AllgatherItems(loc_obs_.data(), E, od, obs_raw_.data());
   if (!AllFinite(obs_raw_.data(), obs_raw_.size()))
     throw Diverged("non-finite observation after reset");
   if (cfg_.norm_obs) obs_rms_.Update(obs_raw_.data(), E);
@@ -102,6 +157,60 @@ void Trainer::Start() {
   RefreshActingNets();
 }
 
+// After a step: every rank sends its envs' records, and every rank receives all of them in env
+// order (the acting results for the rollout buffer; the step's observations, rewards and flags;
+// the finished episodes), so what follows (statistics, normalisation, reward scaling, GAE) runs
+// over all envs on every rank with the single-process arithmetic.
+void Trainer::ExchangeStep(size_t base) {
+  const int E = cfg_.n_envs, od = spec().obs_dim, ad = spec().act_dim;
+  const int R = ad + 2 * od + 9;
+  size_t next_finished = 0;
+  for (int j = 0; j < local_.size(); ++j) {
+    const int e = local_.lo + j;
+    const size_t i = base + e;
+    double* r = &rec_local_[size_t(j) * R];
+    std::copy(&b_act_[i * ad], &b_act_[i * ad] + ad, r);
+    r[ad] = b_logp_[i];
+    r[ad + 1] = b_val_[i];
+    std::copy(&loc_obs_[size_t(j) * od], &loc_obs_[size_t(j) * od] + od, r + ad + 2);
+    std::copy(&loc_final_[size_t(j) * od], &loc_final_[size_t(j) * od] + od, r + ad + 2 + od);
+    double* f = r + ad + 2 + 2 * od;
+    f[0] = loc_rew_[j];
+    f[1] = loc_term_[j];
+    f[2] = loc_trunc_[j];
+    const bool done = loc_term_[j] || loc_trunc_[j];  // VecEnv listed it in finished_, in order
+    f[3] = done;
+    const envs::EpisodeMetrics m = done ? finished_.at(next_finished++) : envs::EpisodeMetrics();
+    f[4] = m.episode_return;
+    f[5] = m.steps;
+    f[6] = m.success;
+  }
+  const double t0 = Now();
+  dist_->AllgatherItems(rec_local_.data(), E, R, rec_all_.data());
+  comm_s_ += Now() - t0;
+  finished_all_.clear();
+  for (int e = 0; e < E; ++e) {
+    const size_t i = base + e;
+    const double* r = &rec_all_[size_t(e) * R];
+    std::copy(r, r + ad, &b_act_[i * ad]);
+    b_logp_[i] = r[ad];
+    b_val_[i] = r[ad + 1];
+    std::copy(r + ad + 2, r + ad + 2 + od, &obs_raw_[size_t(e) * od]);
+    std::copy(r + ad + 2 + od, r + ad + 2 + 2 * od, &final_obs_[size_t(e) * od]);
+    const double* f = r + ad + 2 + 2 * od;
+    step_rew_[e] = f[0];
+    term_[e] = f[1] != 0;
+    trunc_[e] = f[2] != 0;
+    if (f[3] != 0) {
+      envs::EpisodeMetrics m;
+      m.episode_return = f[4];
+      m.steps = static_cast<int>(f[5]);
+      m.success = f[6] != 0;
+      finished_all_.push_back(m);
+    }
+  }
+}
+
 void Trainer::CollectRollout(IterationStats* st) {
   const int E = cfg_.n_envs, od = spec().obs_dim, ad = spec().act_dim;
   const double* log_std = params_.data() + layout_.log_std;
@@ -109,14 +218,18 @@ void Trainer::CollectRollout(IterationStats* st) {
   for (int k = 0; k < ad; ++k) sum_log_std += log_std[k];
   for (int t = 0; t < cfg_.n_steps; ++t) {
     const size_t base = size_t(t) * E;
-    // Act: Gaussian sample around the actor's mean (policies::MlpForward, as the runtime).
-#ifdef SA_HAVE_OPENMP
-#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1 && E > 1)
-#endif
     for (int e = 0; e < E; ++e) {
+      const double* o = &obs_n_[size_t(e) * od];
+      std::copy(o, o + od, &b_obs_[(base + e) * od]);
+    }
+    // Act (this rank's envs): Gaussian sample around the actor's mean (policies::MlpForward, as
+    // the runtime), from the env's own generator.
+#ifdef SA_HAVE_OPENMP
+#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1 && local_.size() > 1)
+#endif
+    for (int e = local_.lo; e < local_.hi; ++e) {
       const size_t i = base + e;
       const double* o = &obs_n_[size_t(e) * od];
-      std::copy(o, o + od, &b_obs_[i * od]);
       double* a = &b_act_[i * ad];
       policies::MlpForward(actor_, o, ws_actor_[e], a);
       double zz = 0;
@@ -130,10 +243,9 @@ void Trainer::CollectRollout(IterationStats* st) {
       b_logp_[i] = -0.5 * zz - sum_log_std - ad * kHalfLog2Pi;
       policies::MlpForward(critic_, o, ws_critic_[e], &b_val_[i]);
     }
-    const double t0 = Now();
-    vec_->Step(act_flat_.data(), obs_raw_.data(), step_rew_.data(), term_.data(), trunc_.data(),
-               final_obs_.data(), &finished_);
-    (void)t0;
+    vec_->Step(&act_flat_[size_t(local_.lo) * ad], loc_obs_.data(), loc_rew_.data(),
+               loc_term_.data(), loc_trunc_.data(), loc_final_.data(), &finished_);
+    ExchangeStep(base);
     steps_ += E;
     if (!AllFinite(obs_raw_.data(), obs_raw_.size()) ||
         !AllFinite(final_obs_.data(), final_obs_.size()))
@@ -141,7 +253,7 @@ void Trainer::CollectRollout(IterationStats* st) {
                      std::to_string(steps_));
     if (!AllFinite(step_rew_.data(), step_rew_.size()))
       throw Diverged("non-finite reward from the environment at step " + std::to_string(steps_));
-    for (const auto& m : finished_) {
+    for (const auto& m : finished_all_) {
       ep_info_.push_back({m.episode_return, double(m.steps), m.success ? 1.0 : 0.0});
       if (ep_info_.size() > 100) ep_info_.pop_front();
     }
@@ -273,6 +385,7 @@ void Trainer::Update(IterationStats* st) {
 
 IterationStats Trainer::Iterate() {
   IterationStats st;
+  const double comm0 = comm_s_ + learner_->comm_seconds();
   const double t0 = Now();
   CollectRollout(&st);
   const double t1 = Now();
@@ -281,6 +394,7 @@ IterationStats Trainer::Iterate() {
   ++iterations_;
   st.rollout_s = t1 - t0;
   st.learn_s = t2 - t1;
+  st.comm_s = comm_s_ + learner_->comm_seconds() - comm0;
   st.steps = steps_;
   st.iterations = iterations_;
   if (ep_info_.empty()) {
@@ -329,19 +443,30 @@ CheckpointData Trainer::Save(const std::string& kind) const {
   d.Put("norm/ret_var", vec(ret_rms_.var));
   d.PutF64("norm/ret_count", ret_rms_.count);
   d.Put("norm/ret", vec(ret_));
-  std::vector<uint64_t> rs;
-  for (const Rng& r : env_rng_) rs.insert(rs.end(), r.state(), r.state() + 4);
+  // Each env's generator and episode state live on the rank that steps it: gathered in env order.
+  std::vector<uint64_t> rs, episodes, lens;
+  std::vector<double> acts;
+  for (const std::string& piece : dist_->AllgatherStrings(LocalEnvState())) {
+    size_t at = 0;
+    uint64_t n = 0;
+    GetRaw(piece, &at, &n, 1);
+    for (uint64_t j = 0; j < n; ++j) {
+      uint64_t st[4], ep, len;
+      GetRaw(piece, &at, st, 4);
+      GetRaw(piece, &at, &ep, 1);
+      GetRaw(piece, &at, &len, 1);
+      rs.insert(rs.end(), st, st + 4);
+      episodes.push_back(ep);
+      lens.push_back(len);
+      const size_t a0 = acts.size();
+      acts.resize(a0 + len);
+      GetRaw(piece, &at, acts.data() + a0, len);
+    }
+  }
   d.Put("rng/env", rs);
   d.Put("rng/learner", std::vector<uint64_t>(learner_rng_.state(), learner_rng_.state() + 4));
-  const envs::VecEnvState vs = vec_->SaveState();
-  d.PutU64("venv/seed", vs.seed);
-  d.Put("venv/episode", vs.episode);
-  std::vector<uint64_t> lens;
-  std::vector<double> acts;
-  for (const auto& a : vs.actions) {
-    lens.push_back(a.size());
-    acts.insert(acts.end(), a.begin(), a.end());
-  }
+  d.PutU64("venv/seed", vec_->SaveState().seed);
+  d.Put("venv/episode", episodes);
   d.Put("venv/action_lens", lens);
   d.Put("venv/actions", acts);
   d.Put("state/obs_raw", obs_raw_);
@@ -358,6 +483,23 @@ CheckpointData Trainer::Save(const std::string& kind) const {
   d.Put("ep/lengths", el);
   d.Put("ep/success", es);
   return d;
+}
+
+// This rank's envs: count, then per env its generator (4 words), episode counter and the current
+// episode's actions (what Save needs from every rank).
+std::string Trainer::LocalEnvState() const {
+  const envs::VecEnvState vs = vec_->SaveState();
+  std::string out;
+  const uint64_t n = static_cast<uint64_t>(local_.size());
+  PutRaw(&out, &n, 1);
+  for (int j = 0; j < local_.size(); ++j) {
+    PutRaw(&out, env_rng_[local_.lo + j].state(), 4);
+    PutRaw(&out, &vs.episode[j], 1);
+    const uint64_t len = vs.actions[j].size();
+    PutRaw(&out, &len, 1);
+    PutRaw(&out, vs.actions[j].data(), len);
+  }
+  return out;
 }
 
 void Trainer::Restore(const CheckpointData& d) {
@@ -392,13 +534,17 @@ void Trainer::Restore(const CheckpointData& d) {
   learner_rng_.set_state(d.U64("rng/learner", 4).data());
   envs::VecEnvState vs;
   vs.seed = d.GetU64("venv/seed");
-  vs.episode = d.U64("venv/episode", E);
+  // This rank's block of the envs (the checkpoint holds all of them, whatever the rank count
+  // that wrote it).
+  const auto& episodes = d.U64("venv/episode", E);
+  vs.episode.assign(episodes.begin() + local_.lo, episodes.begin() + local_.hi);
   const auto& lens = d.U64("venv/action_lens", E);
   const auto& acts = d.F64("venv/actions");
   size_t off = 0;
   for (int e = 0; e < E; ++e) {
     if (off + lens[e] > acts.size()) throw InputError(f + ": checkpoint action history is short");
-    vs.actions.emplace_back(acts.begin() + off, acts.begin() + off + lens[e]);
+    if (e >= local_.lo && e < local_.hi)
+      vs.actions.emplace_back(acts.begin() + off, acts.begin() + off + lens[e]);
     off += lens[e];
   }
   steps_ = int64_t(d.GetU64("state/steps"));
@@ -409,12 +555,14 @@ void Trainer::Restore(const CheckpointData& d) {
   const auto& es = d.F64("ep/success", er.size());
   ep_info_.clear();
   for (size_t i = 0; i < er.size(); ++i) ep_info_.push_back({er[i], el[i], es[i]});
-  vec_->RestoreState(vs, obs_raw_.data());
+  vec_->RestoreState(vs, loc_obs_.data());
   const auto& saved = d.F64("state/obs_raw", int64_t{E} * od);
-  for (size_t i = 0; i < obs_raw_.size(); ++i)
-    if (std::memcmp(&obs_raw_[i], &saved[i], sizeof(double)) != 0)
-      throw JobFailed(f + ": replaying the saved episodes did not reproduce the saved "
-                      "observations (non-deterministic environment?)");
+  const double* mine = &saved[size_t(local_.lo) * od];
+  const bool differs = std::memcmp(loc_obs_.data(), mine, sizeof(double) * loc_obs_.size()) != 0;
+  if (dist_->AnyTrue(differs))
+    throw JobFailed(f + ": replaying the saved episodes did not reproduce the saved "
+                    "observations (non-deterministic environment?)");
+  obs_raw_.assign(saved.begin(), saved.end());
   norm_.mean = obs_rms_.mean;
   norm_.var = obs_rms_.var;
   for (int e = 0; e < E; ++e) Normalize(&obs_raw_[size_t(e) * od], &obs_n_[size_t(e) * od]);
@@ -447,7 +595,17 @@ std::vector<envs::EpisodeMetrics> Trainer::Evaluate(int episodes, uint64_t seed)
   // bit as the checkpoint's formula (ToPolicyData).
   const policies::PolicyController c(
       policies::Policy::FromData(ToPolicyData(Policy(), "trainer evaluation"), "trainer"));
-  return RunEpisodes(eval_envs_, c, seed, episodes);
+  // Episode k depends on (seed, k) alone: each rank runs its block of the episodes.
+  const Block mine = BlockOf(episodes, dist_->rank(), dist_->size());
+  const std::vector<envs::EpisodeMetrics> local =
+      RunEpisodes(eval_envs_, c, seed, mine.size(), mine.lo);
+  if (dist_->size() == 1) return local;
+  std::vector<double> packed(size_t(mine.size()) * kMetricLen), all(size_t(episodes) * kMetricLen);
+  for (int j = 0; j < mine.size(); ++j) PackMetrics(local[j], &packed[size_t(j) * kMetricLen]);
+  dist_->AllgatherItems(packed.data(), episodes, kMetricLen, all.data());
+  std::vector<envs::EpisodeMetrics> out;
+  for (int k = 0; k < episodes; ++k) out.push_back(UnpackMetrics(&all[size_t(k) * kMetricLen]));
+  return out;
 }
 
 }  // namespace sa::ppo

@@ -14,6 +14,7 @@
 #include "envs/vec_env.h"
 #include "policies/mlp.h"
 #include "ppo/checkpoint.h"
+#include "ppo/dist.h"
 #include "ppo/learner.h"
 #include "ppo/model.h"
 #include "ppo/rng.h"
@@ -43,12 +44,20 @@ struct IterationStats {
   int64_t n_updates = 0;
   bool kl_stopped = false;
   double rollout_s = 0, learn_s = 0;
+  double comm_s = 0;           // of rollout_s + learn_s: exchanging data between ranks
   int64_t sample_epochs = 0;   // samples passed through the learner this iteration
 };
 
+/// With a process group of several ranks (`dist`, ppo/dist.h) every rank holds the whole trainer
+/// state but steps only its contiguous block of the envs (BlockOf(n_envs)) and computes only its
+/// block of the gradient shards. After every env step the ranks exchange their envs' pieces (action,
+/// log-prob, value, raw observations, rewards, flags, finished episodes), so every rank then
+/// updates the running statistics, normalises and fills the rollout buffer over all envs in env
+/// order, exactly as one process does: the weights are the same bits for any ranks x threads.
+/// Start, Iterate, Save, Restore and Evaluate are collective (every rank calls them in turn).
 class Trainer {
  public:
-  Trainer(TrainConfig cfg, EnvFactory make_envs, int threads);
+  Trainer(TrainConfig cfg, EnvFactory make_envs, int threads, Dist* dist = nullptr);
 
   /// Fresh start: initialises the weights from the seed and resets the envs.
   void Start();
@@ -77,16 +86,22 @@ class Trainer {
   int64_t iterations() const { return iterations_; }
   const Eigen::VectorXd& params() const { return params_; }
   const ParamLayout& layout() const { return layout_; }
+  Dist& dist() const { return *dist_; }
 
  private:
   void Normalize(const double* raw, double* out) const;
   void RefreshActingNets();
   void CollectRollout(IterationStats* st);
   void Update(IterationStats* st);
+  void ExchangeStep(size_t base);
+  std::string LocalEnvState() const;
 
   TrainConfig cfg_;
   EnvFactory make_envs_;
   int threads_;
+  Dist* dist_;
+  Block local_;  // this rank's envs [lo, hi) of n_envs
+  double comm_s_ = 0;
   std::unique_ptr<envs::VecEnv> vec_;
   std::vector<std::unique_ptr<envs::Env>> eval_envs_;
   ParamLayout layout_;
@@ -108,6 +123,10 @@ class Trainer {
   std::vector<double> obs_raw_, obs_n_, final_obs_, final_n_, step_rew_, act_flat_;
   std::vector<uint8_t> term_, trunc_;
   std::vector<envs::EpisodeMetrics> finished_;
+  // This rank's envs: their step outputs, and the per-env records exchanged after a step.
+  std::vector<double> loc_obs_, loc_final_, loc_rew_, rec_local_, rec_all_;
+  std::vector<uint8_t> loc_term_, loc_trunc_;
+  std::vector<envs::EpisodeMetrics> finished_all_;
 
   // Rollout buffer, sample i = t * n_envs + e; obs/actions column-major (dim x N).
   std::vector<double> b_obs_, b_act_, b_logp_, b_val_, b_rew_, b_adv_, b_ret_, last_val_;

@@ -1,0 +1,216 @@
+// MPI data-parallel training and distributed sweeps through the `skillagent` command (issue 14):
+// a tiny RV-RV training under `mpirun --oversubscribe -np 2` (and 4) equals 1 rank x 2 threads
+// bit for bit; a run started on 2 ranks resumes on 1 (and the other way) to the unbroken run's
+// state; a killed rank ends the job with a failure and leaves an intact checkpoint.
+// Skipped with a message when the build has no MPI or mpirun is not on PATH.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "common/config.h"
+#include "ppo/checkpoint.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBin = std::string(SA_BINARY_DIR) + "/cli/skillagent";
+const std::string kSrc = SA_SOURCE_DIR;
+
+std::string Dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("sa_mpi_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A tiny RV-RV training: 4 envs x 64 steps per iteration, minibatch 128 in 2 shards, 2 epochs.
+std::string TinyConfig(const std::string& dir, const std::string& name, int64_t steps,
+                       const std::string& extra = "") {
+  const std::string path = dir + "/" + name + ".yaml";
+  std::ofstream(path) << "env: " << kSrc << "/configs/envs/rv_rv.yaml\n"
+                      << "n_envs: 4\n"
+                      << "total_steps: " << steps << "\n"
+                      << "seed: 3\n"
+                      // constant lr: a linear schedule depends on total_steps, which resume changes
+                      << "ppo: {n_steps: 64, batch_size: 128, n_epochs: 2, grad_shards: 2}\n"
+                      << "policy: {hidden: [16, 16], log_std_init: -1.0}\n"
+                      << "eval: {every_steps: 512, episodes: 6}\n"
+                      << "checkpoint: {every_iterations: 1}\n"
+                      << extra;
+  return path;
+}
+
+bool HaveMpi(std::string* why) {
+#ifndef SA_HAVE_MPI
+  *why = "built without MPI (find_package(MPI) found none): the MPI tests are skipped";
+  return false;
+#else
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) {
+    *why = "mpirun is not on PATH: the MPI tests are skipped";
+    return false;
+  }
+  // Open MPI refuses root unless asked; the test containers run as root.
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
+  ::setenv("OMP_WAIT_POLICY", "passive", 0);
+  return true;
+#endif
+}
+
+#define REQUIRE_MPI()                         \
+  do {                                        \
+    std::string why;                          \
+    if (!HaveMpi(&why)) GTEST_SKIP() << why;  \
+  } while (0)
+
+// Runs a shell command; returns its exit code (128 + signal if killed); output to `log`.
+int Sh(const std::string& cmd, const std::string& log) {
+  const int st = std::system(("(" + cmd + ") > '" + log + "' 2>&1").c_str());
+  if (WIFEXITED(st)) return WEXITSTATUS(st);
+  return 128 + WTERMSIG(st);
+}
+
+std::string Mpirun(int ranks) {
+  return "mpirun --oversubscribe --bind-to none -np " + std::to_string(ranks) + " ";
+}
+
+std::string Train(const std::string& cfg, const std::string& out, int threads,
+                  const std::string& extra = "") {
+  return kBin + " train " + cfg + " --out " + out + " --threads " + std::to_string(threads) +
+         " --quiet " + extra;
+}
+
+// Every record of the training state (everything but provenance and wall-clock times).
+std::string State(const std::string& run) {
+  const sa::ppo::CheckpointData d = sa::ppo::CheckpointData::Read(run + "/checkpoints/last.ckpt");
+  sa::ppo::CheckpointData s;
+  for (const char* k : {"model/params", "adam/m", "adam/v", "norm/obs_mean", "norm/obs_var",
+                        "norm/ret_mean", "norm/ret_var", "norm/ret", "state/obs_raw",
+                        "venv/actions", "ep/returns", "ep/lengths", "ep/success"})
+    s.Put(k, d.F64(k));
+  for (const char* k : {"rng/env", "rng/learner", "venv/episode", "venv/action_lens",
+                        "state/steps", "state/iterations", "state/n_updates", "adam/t"})
+    s.Put(k, d.U64(k));
+  s.PutF64("norm/obs_count", d.GetF64("norm/obs_count"));
+  s.PutF64("run/best_eval", d.GetF64("run/best_eval"));
+  return s.Serialize();
+}
+
+// progress.csv without the two wall-clock columns (time/fps, time/time_elapsed).
+std::string Progress(const std::string& run) {
+  std::stringstream in(Slurp(run + "/progress.csv")), out;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream cells(line);
+    int c = 0;
+    for (std::string cell; std::getline(cells, cell, ','); ++c)
+      if (c != 2 && c != 3) out << cell << ",";
+    out << "\n";
+  }
+  return out.str();
+}
+
+TEST(MpiTrain, RanksTimesThreadsAreBitIdentical) {
+  REQUIRE_MPI();
+  const std::string d = Dir("split");
+  const std::string cfg = TinyConfig(d, "tiny", 1536);
+  ASSERT_EQ(Sh(Train(cfg, d + "/1x2", 2), d + "/1x2.log"), 0) << Slurp(d + "/1x2.log");
+  ASSERT_EQ(Sh(Mpirun(2) + Train(cfg, d + "/2x1", 1), d + "/2x1.log"), 0) << Slurp(d + "/2x1.log");
+  ASSERT_EQ(Sh(Mpirun(4) + Train(cfg, d + "/4x1", 1), d + "/4x1.log"), 0) << Slurp(d + "/4x1.log");
+  const std::string ref = State(d + "/1x2");
+  EXPECT_EQ(State(d + "/2x1"), ref) << "2 ranks x 1 thread differ from 1 rank x 2 threads";
+  EXPECT_EQ(State(d + "/4x1"), ref) << "4 ranks x 1 thread differ from 1 rank x 2 threads";
+  EXPECT_EQ(Progress(d + "/2x1"), Progress(d + "/1x2"));
+  EXPECT_EQ(Progress(d + "/4x1"), Progress(d + "/1x2"));
+  // Rank 0 alone wrote the run folder: one summary, saying how many ranks trained.
+  EXPECT_NE(Slurp(d + "/2x1/summary.json").find("\"ranks\": 2"), std::string::npos)
+      << Slurp(d + "/2x1/summary.json");
+  EXPECT_NE(Slurp(d + "/1x2/summary.json").find("\"ranks\": 1"), std::string::npos);
+}
+
+TEST(MpiTrain, ResumeWithAnotherRankCount) {
+  REQUIRE_MPI();
+  const std::string d = Dir("resume");
+  const std::string cfg = TinyConfig(d, "tiny", 1536);
+  ASSERT_EQ(Sh(Train(cfg, d + "/whole", 2), d + "/whole.log"), 0) << Slurp(d + "/whole.log");
+  // 2 ranks to 768 steps, then 1 process to 1536.
+  ASSERT_EQ(Sh(Mpirun(2) + Train(cfg, d + "/2to1", 1, "--total-steps 768"), d + "/a.log"), 0)
+      << Slurp(d + "/a.log");
+  ASSERT_EQ(Sh(Train(cfg, d + "/2to1", 2, "--resume"), d + "/b.log"), 0) << Slurp(d + "/b.log");
+  // And 1 process to 768, then 2 ranks to 1536.
+  ASSERT_EQ(Sh(Train(cfg, d + "/1to2", 2, "--total-steps 768"), d + "/c.log"), 0)
+      << Slurp(d + "/c.log");
+  ASSERT_EQ(Sh(Mpirun(2) + Train(cfg, d + "/1to2", 1, "--resume"), d + "/e.log"), 0)
+      << Slurp(d + "/e.log");
+  const std::string ref = State(d + "/whole");
+  EXPECT_EQ(State(d + "/2to1"), ref);
+  EXPECT_EQ(State(d + "/1to2"), ref);
+  EXPECT_EQ(Progress(d + "/2to1"), Progress(d + "/whole"));
+  EXPECT_EQ(Progress(d + "/1to2"), Progress(d + "/whole"));
+}
+
+TEST(MpiTrain, BadInputOnTheRanksExits2) {
+  REQUIRE_MPI();
+  const std::string d = Dir("bad");
+  // More ranks than envs: refused on every rank, the job exits 2 with the reason.
+  const std::string cfg = TinyConfig(d, "tiny", 512);
+  EXPECT_EQ(Sh(Mpirun(5) + Train(cfg, d + "/r", 1), d + "/r.log"), 2) << Slurp(d + "/r.log");
+  EXPECT_NE(Slurp(d + "/r.log").find("n_envs (4) is less than the 5 ranks"), std::string::npos)
+      << Slurp(d + "/r.log");
+}
+
+TEST(MpiTrain, KilledRankFailsTheJobAndKeepsTheCheckpoint) {
+  REQUIRE_MPI();
+  const std::string d = Dir("kill");
+  const std::string cfg = TinyConfig(d, "long", 4 * 64 * 400);
+  const std::string out = d + "/run";
+  // Rank 1 (the second app context) writes its pid, then becomes skillagent.
+  const std::string cmd = "mpirun --oversubscribe --bind-to none -np 1 " + Train(cfg, out, 1) +
+                          " : -np 1 sh -c 'echo $$ > " + d + "/rank1.pid; exec \"$0\" \"$@\"' " +
+                          Train(cfg, out, 1) + " > " + d + "/kill.log 2>&1";
+  pid_t pid = 0;
+  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+  ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+  const std::string ckpt = out + "/checkpoints/last.ckpt";
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!(fs::exists(ckpt) && fs::exists(d + "/rank1.pid")) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(fs::exists(ckpt)) << Slurp(d + "/kill.log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const pid_t rank1 = std::atoi(Slurp(d + "/rank1.pid").c_str());
+  ASSERT_GT(rank1, 0);
+  ASSERT_EQ(::kill(rank1, SIGKILL), 0);
+  int st = 0;
+  ASSERT_EQ(::waitpid(pid, &st, 0), pid);
+  ASSERT_TRUE(WIFEXITED(st));
+  const std::string log = Slurp(d + "/kill.log");
+  // The job fails (mpirun's code for a rank killed by a signal is 128 + 9) and says which rank.
+  EXPECT_NE(WEXITSTATUS(st), 0) << log;
+  EXPECT_NE(log.find("rank 1"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+  // The last checkpoint is intact, and the run resumes from it on one process to its budget.
+  EXPECT_NO_THROW(sa::ppo::CheckpointData::Read(ckpt));
+  ASSERT_EQ(Sh(Train(cfg, out, 2, "--resume --total-steps 3072"), d + "/resume.log"), 0)
+      << Slurp(d + "/resume.log");
+}
+
+}  // namespace
