@@ -1,1 +1,2 @@
 sa_test(common_test config_test.cc LIBS sa_common)
+sa_test(json_test json_test.cc LIBS sa_common)
