@@ -53,7 +53,7 @@ std::unique_ptr<policies::Controller> MakeController(const envs::EnvConfig& cfg,
 
 void PrintSummaryTable(const std::vector<envs::EvalResult>& results) {
   if (results.empty()) return;
-  const bool pc1 = results[0].env == "PC1-PC1";
+  const bool pc1 = results[0].skill == skills::ContactSkill::kPc1Pc1;
   std::printf("%-8s %-16s %8s %8s %10s %10s", "env", "controller", "episodes", "success",
               "mean|f|N", "p95peakN");
   if (pc1)
@@ -62,7 +62,7 @@ void PrintSummaryTable(const std::vector<envs::EvalResult>& results) {
     std::printf(" %11s %8s\n", "dirErrDeg", "penalty");
   for (const auto& r : results) {
     const auto& s = r.summary;
-    std::printf("%-8s %-16s %8d %8.3f %10.2f %10.2f", r.env.c_str(), r.controller.c_str(),
+    std::printf("%-8s %-16s %8d %8.3f %10.2f %10.2f", skills::Name(r.skill), r.controller.c_str(),
                 s.episodes, s.success_rate, s.mean_abs_force_n, s.p95_peak_force_n);
     if (pc1)
       std::printf(" %9.2f %8.3f %9.3f\n", s.force_rmse_n, s.detach_rate, s.overforce_rate);
@@ -88,8 +88,23 @@ Json TraceJson(const std::vector<envs::StepTrace>& trace) {
   return steps;
 }
 
+/// One point of a report sweep: 50 episodes of `cfg` from `seed`.
+Json SweepPoint(const envs::EnvConfig& cfg, const policies::Controller& c, uint64_t seed,
+                int threads) {
+  envs::EvalOptions so;
+  so.episodes = 50;
+  so.seed = seed;
+  so.threads = threads;
+  const envs::EvalResult sr = envs::Evaluate(cfg, c, so);
+  Json pt;
+  pt["success_rate"] = sr.summary.success_rate;
+  pt["mean_abs_force_n"] = sr.summary.mean_abs_force_n;
+  if (std::isfinite(sr.summary.force_rmse_n)) pt["force_rmse_n"] = sr.summary.force_rmse_n;
+  return pt;
+}
+
 std::vector<std::string> BaselineNames(const envs::EnvConfig& cfg) {
-  if (cfg.common.skill == "PC1-PC1") return {"open-loop", "classical"};
+  if (cfg.common.skill == skills::ContactSkill::kPc1Pc1) return {"open-loop", "classical"};
   return {"open-loop", "direction-only", "classical"};
 }
 
@@ -106,11 +121,11 @@ void WriteReport(const std::string& dir, const std::string& env_path, const envs
   if (!extra_is_baseline) ctrls.push_back(extra.Clone());
 
   Json data;
-  data["env"] = cfg.common.skill;
+  data["env"] = skills::Name(cfg.common.skill);
   data["config"] = env_path;
   data["max_error_deg"] = cfg.common.max_error_deg;
   data["delta_collision_n"] = cfg.common.delta_collision_n;
-  if (cfg.common.skill == "PC1-PC1") data["target_force_n"] = cfg.pc1.target_force_n;
+  if (cfg.common.skill == skills::ContactSkill::kPc1Pc1) data["target_force_n"] = cfg.pc1.target_force_n;
   Json runs = Json::MakeArray();
   std::vector<envs::EvalResult> table;
   for (const auto& c : ctrls) {
@@ -129,23 +144,28 @@ void WriteReport(const std::string& dir, const std::string& env_path, const envs
       traces.Push(t);
     }
     run["traces"] = traces;
-    // Success against the demonstration error: a sweep from 0 to 30 degrees.
+    // Beyond the evaluated range, on the same 50 episodes for every controller: the
+    // demonstration error (0-30 deg; PC1-PC1 0-20 deg) and the hand-coupling stiffness a robot
+    // presents (x0.25 to x4 of the nominal weld, the rest of the randomisation as configured).
+    const bool pc1 = cfg.common.skill == skills::ContactSkill::kPc1Pc1;
     Json sweep = Json::MakeArray();
-    for (int deg = 0; deg <= 30; deg += 5) {
+    for (double deg = 0; deg <= (pc1 ? 20 : 30) + 1e-9; deg += pc1 ? 2.5 : 5) {
       envs::EnvConfig fixed = cfg;
       fixed.common.fixed_error_deg = deg;
-      envs::EvalOptions so;
-      so.episodes = 50;
-      so.seed = main_result.options.seed + 1000 + deg;
-      so.threads = threads;
-      envs::EvalResult sr = envs::Evaluate(fixed, *c, so);
-      Json pt;
+      Json pt = SweepPoint(fixed, *c, main_result.options.seed + 1000, threads);
       pt["error_deg"] = deg;
-      pt["success_rate"] = sr.summary.success_rate;
-      pt["mean_abs_force_n"] = sr.summary.mean_abs_force_n;
       sweep.Push(pt);
     }
     run["sweep"] = sweep;
+    Json stiffness = Json::MakeArray();
+    for (double scale : {0.25, 0.5, 1.0, 2.0, 4.0}) {
+      envs::EnvConfig scaled = cfg;
+      scaled.common.hand_stiffness_scale = {scale, scale};
+      Json pt = SweepPoint(scaled, *c, main_result.options.seed + 2000, threads);
+      pt["hand_stiffness_n_per_m"] = scale * cfg.common.weld_stiffness_n_per_m;
+      stiffness.Push(pt);
+    }
+    run["stiffness_sweep"] = stiffness;
     runs.Push(run);
   }
   data["runs"] = runs;

@@ -65,7 +65,7 @@ void RunBenchEnv(const BenchEnvArgs& a) {
     threads.push_back(static_cast<int>(t));
   }
   Json out;
-  out["env"] = cfg.common.skill;
+  out["env"] = skills::Name(cfg.common.skill);
   out["envs_per_thread"] = a.envs_per_thread;
   out["control_steps_per_env"] = a.steps;
   out["substeps_per_control_step"] = cfg.common.substeps;
@@ -78,7 +78,7 @@ void RunBenchEnv(const BenchEnvArgs& a) {
       BenchRow r = Measure(cfg, threads[k], a);
       sps[k].push_back(r.steps_per_s);
       std::fprintf(stderr, "bench env: %s threads %d: %.0f control steps/s, physics %.1f%%\n",
-                   cfg.common.skill.c_str(), r.threads, r.steps_per_s, 100 * r.physics_fraction);
+                   skills::Name(cfg.common.skill), r.threads, r.steps_per_s, 100 * r.physics_fraction);
       Json j;
       j["threads"] = r.threads;
       j["control_steps_per_s"] = r.steps_per_s;
@@ -93,7 +93,7 @@ void RunBenchEnv(const BenchEnvArgs& a) {
     med[std::to_string(threads[k])] = sps[k][sps[k].size() / 2];
   }
   out["median_control_steps_per_s"] = med;
-  std::printf("%s: substeps/step %d;", cfg.common.skill.c_str(), cfg.common.substeps);
+  std::printf("%s: substeps/step %d;", skills::Name(cfg.common.skill), cfg.common.substeps);
   for (size_t k = 0; k < threads.size(); ++k)
     std::printf(" %d thread(s): %.0f steps/s (median of %d);", threads[k], sps[k][sps[k].size() / 2],
                 a.repeats);

@@ -23,12 +23,15 @@ struct EvalArgs {
   double error_deg = -1;
   std::string json, report;
   std::string termination;
+  std::vector<std::string> set;  // env config overrides KEY=VALUE
 };
 
 void RunEval(const EvalArgs& a) {
   if (a.episodes < 1) throw InputError("--episodes: must be at least 1");
   if (a.threads < 1) throw InputError("--threads: must be at least 1");
-  envs::EnvConfig cfg = envs::LoadEnvConfig(a.env, a.termination);
+  envs::EnvOverrides overrides;
+  for (const std::string& kv : a.set) overrides.Set(kv, "--set");
+  envs::EnvConfig cfg = envs::LoadEnvConfig(a.env, a.termination, overrides);
   if (a.error_deg >= 0) cfg.common.fixed_error_deg = a.error_deg;
   std::unique_ptr<policies::Controller> ctrl =
       MakeController(cfg, a.controller, a.checkpoint, a.policy);
@@ -37,7 +40,7 @@ void RunEval(const EvalArgs& a) {
   opt.seed = static_cast<uint64_t>(a.seed);
   opt.threads = a.threads;
   std::fprintf(stderr, "eval: %s, %s, %d episodes, seed %lld, %d threads\n",
-               cfg.common.skill.c_str(), ctrl->name().c_str(), a.episodes,
+               skills::Name(cfg.common.skill), ctrl->name().c_str(), a.episodes,
                static_cast<long long>(a.seed), a.threads);
   envs::EvalResult res = envs::Evaluate(cfg, *ctrl, opt);
   PrintSummaryTable({res});
@@ -61,6 +64,9 @@ void SetupEval(CLI::App& app) {
   cmd->add_option("--termination", args->termination,
                   "Terminal variant reusing the skill's policy (section 4.3): OP-PR, PR-OP, OR-RV, "
                   "RV-OR");
+  cmd->add_option("--set", args->set,
+                  "Override an env config key, e.g. --set hand.weld_stiffness_n_per_m=2500 (repeat "
+                  "for more; a physics sweep beyond the trained ranges)");
   cmd->add_option("--json", args->json, "Write the metrics as JSON to FILE ('-' for stdout)");
   cmd->add_option("--report", args->report, "Write an HTML report with plots to DIR");
   cmd->callback([args] { RunEval(*args); });

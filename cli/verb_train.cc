@@ -47,8 +47,8 @@ void Run(const Opts& o) {
   ro.progress_line = !o.quiet && dist.root();
   ro.stop = &g_stop;
   ro.version = SA_VERSION;
-  sa::envs::EnvConfig env = sa::envs::LoadEnvConfig(cfg.env);
-  if (cfg.env_max_error_deg >= 0) env.common.max_error_deg = cfg.env_max_error_deg;
+  const sa::envs::EnvConfig env =
+      sa::envs::LoadEnvConfig(cfg.env, "", {cfg.env_overrides, o.config + " env_overrides"});
   ro.env_config_yaml = sa::envs::EnvConfigToYaml(env);  // what the policy was trained on
   sa::ppo::EnvFactory factory = [env](int n) { return sa::envs::MakeEnvs(env, n); };
 

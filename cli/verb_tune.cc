@@ -29,8 +29,8 @@ struct Candidate {
   envs::EvalSummary s;
 };
 
-double Cost(const std::string& skill, const envs::EvalSummary& s) {
-  return skill == "PC1-PC1" ? s.force_rmse_n : s.mean_abs_force_n;
+double Cost(skills::ContactSkill skill, const envs::EvalSummary& s) {
+  return skill == skills::ContactSkill::kPc1Pc1 ? s.force_rmse_n : s.mean_abs_force_n;
 }
 
 /// Sets `key: value` inside the config's top-level classical: block, line by line, keeping
@@ -60,7 +60,7 @@ std::string SetClassicalKey(const std::string& text, const std::string& key,
 void RunTune(const TuneArgs& a) {
   if (a.episodes < 1) throw InputError("--episodes: must be at least 1");
   envs::EnvConfig cfg = envs::LoadEnvConfig(a.env);
-  const bool pc1 = cfg.common.skill == "PC1-PC1";
+  const bool pc1 = cfg.common.skill == skills::ContactSkill::kPc1Pc1;
   // Grids around the feasibility study's gains (notes/contact-skill-physics.md): PI kp = 0.5 /
   // K_eff, ki = 0.1 / K_eff; admittance k = 0.02, lateral gamma / K_eff with gamma = 0.5.
   const std::vector<double> ga = pc1 ? std::vector<double>{1e-4, 1.5e-4, 2e-4, 2.5e-4, 3e-4}
@@ -103,7 +103,7 @@ void RunTune(const TuneArgs& a) {
                 pc1 ? "force_rmse_n" : "mean_abs_force_n", Cost(cfg.common.skill, best->s));
   std::printf("best: %g %g (%s)\n", best->a, best->b, summary);
   Json j;
-  j["env"] = cfg.common.skill;
+  j["env"] = skills::Name(cfg.common.skill);
   j[pc1 ? "kp_m_per_n" : "direction_gain"] = best->a;
   j[pc1 ? "ki_m_per_n" : "lateral_gain_m_per_n"] = best->b;
   j["success_rate"] = best->s.success_rate;

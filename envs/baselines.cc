@@ -95,8 +95,8 @@ class ForcePi : public Controller {
 }  // namespace
 
 std::unique_ptr<Controller> MakeBaseline(const std::string& name, const EnvConfig& cfg) {
-  const std::string& skill = cfg.common.skill;
-  const bool pc1 = skill == "PC1-PC1";
+  const std::string skill = skills::Name(cfg.common.skill);
+  const bool pc1 = cfg.common.skill == skills::ContactSkill::kPc1Pc1;
   const int act_dim = pc1 ? 1 : (cfg.direction.direction_only ? 3 : 6);
   if (name == "open-loop") return std::make_unique<OpenLoop>(act_dim);
   if (name == "classical") {

@@ -33,9 +33,23 @@ void ContactEnv::BeginEpisode(uint64_t seed) {
   sum_abs_force_ = 0;
   penalty_ = false;
   trace_.clear();
-  SetWeld(model_.get(), hand_.grip_eq(), cfg_.common.weld_stiffness_n_per_m,
-          cfg_.common.weld_stiffness_n_per_m * cfg_.common.weld_damping_ratio_s,
-          cfg_.common.impedance_d, cfg_.common.wrist_stiffness_nm_per_rad);
+  weld_k_ = metrics_.hand_stiffness_n_per_m = DrawHandStiffness(seed);
+  SetWeld(model_.get(), hand_.grip_eq(), weld_k_,
+          weld_k_ * cfg_.common.weld_damping_ratio_s, cfg_.common.impedance_d,
+          cfg_.common.wrist_stiffness_nm_per_rad);
+}
+
+double ContactEnv::DrawHandStiffness(uint64_t seed) const {
+  const CommonConfig& c = cfg_.common;
+  const Range& scale = c.hand_stiffness_scale;
+  if (scale.first == scale.second) return c.weld_stiffness_n_per_m * scale.first;
+  // Its own stream (seeded from the episode's), so that the scene's draws stay those of a
+  // config without it: the episodes of the quality bar do not move when this range is added.
+  std::mt19937_64 rng(seed ^ 0x68616e642d6b7a31ULL);
+  const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+  // Log-uniform: a factor 2 softer is as likely as a factor 2 stiffer.
+  const double lo = std::log(scale.first), hi = std::log(scale.second);
+  return c.weld_stiffness_n_per_m * std::exp(lo + (hi - lo) * u);
 }
 
 double ContactEnv::Uniform(double lo, double hi) {
@@ -120,7 +134,7 @@ void ContactEnv::EndEpisode(bool success) {
 }
 
 double ContactEnv::SeriesStiffness(double k_contact) const {
-  const double kw = cfg_.common.weld_stiffness_n_per_m;
+  const double kw = weld_k_;
   return 1.0 / (1.0 / kw + 1.0 / k_contact);
 }
 

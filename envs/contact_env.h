@@ -59,6 +59,9 @@ class ContactEnv : public Env {
   void EndEpisode(bool success);
   /// Effective stiffness of the hand weld and a contact in series, N/m.
   double SeriesStiffness(double k_contact) const;
+  /// The episode's hand-weld stiffness: the nominal one times a log-uniform draw from
+  /// randomisation.hand_stiffness_scale.
+  double DrawHandStiffness(uint64_t seed) const;
 
   EnvConfig cfg_;
   skills::AgentConfig agent_cfg_;
@@ -72,6 +75,7 @@ class ContactEnv : public Env {
   std::mt19937_64 rng_;
   EpisodeMetrics metrics_;
   int t_ = 0;
+  double weld_k_ = 0;  // this episode's hand-weld stiffness, N/m
   double sum_abs_force_ = 0;
   bool penalty_ = false;
 };

@@ -1,5 +1,8 @@
 #include "envs/direction_env.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace sa::envs {
 
 void DirectionEnv::BeginAgent(const Vec3& p_cmd, const Quat& q_cmd, const Vec3& c0, double* obs) {
@@ -9,6 +12,12 @@ void DirectionEnv::BeginAgent(const Vec3& p_cmd, const Quat& q_cmd, const Vec3& 
 }
 
 Vec3 DirectionEnv::MoveAlongEstimate(const double* action, double* step_len) {
+  last_yield_action_ = 0;
+  if (!cfg_.direction.direction_only) {
+    double sq = 0;
+    for (int i = 3; i < 6; ++i) sq += std::pow(std::clamp(action[i], -1.0, 1.0), 2);
+    last_yield_action_ = std::sqrt(sq);
+  }
   Vec3 f;
   *step_len = DriveAgent(action, &f).step_m;
   return f;
@@ -18,7 +27,7 @@ StepResult DirectionEnv::FinishStep(const Vec3& f, const Vec3& dir_true, bool go
                                     bool terminate_on_goal, double* obs) {
   const CommonConfig& cc = cfg_.common;
   StepResult r;
-  r.reward = -f.norm();
+  r.reward = -f.norm() - cfg_.direction.yield_cost_n * last_yield_action_;
   metrics_.final_dir_error_deg = AngleDeg(agent_.c, dir_true);
   if (f.norm() > cc.safety_stop_n) {
     // The stop protects the simulation, it is not part of the task: it truncates the episode (the

@@ -19,6 +19,8 @@ class DirectionEnv : public ContactEnv {
   /// Moves one control step along the corrected estimate (RV-RV: the hand turns with it).
   /// Returns the step-mean force on the hand and the step length along c.
   Vec3 MoveAlongEstimate(const double* action, double* step_len);
+  /// |a_yield| of the last MoveAlongEstimate's action (clipped to [-1, 1]; 0 if direction-only).
+  double last_yield_action_ = 0;
   /// Reward -|f|, the safety stop, termination at the goal (if `terminate_on_goal`) or the
   /// time-out, the episode's success; then the next observation.
   StepResult FinishStep(const Vec3& f, const Vec3& dir_true, bool goal, bool terminate_on_goal,

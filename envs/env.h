@@ -30,6 +30,10 @@ struct StepResult {
 };
 
 /// Per-episode metrics every env reports (some fields are env specific and NaN elsewhere).
+/// PC1-PC1's settled-error metric skips this many control steps (issue 12: the PI's error is all
+/// in its first 20 steps; the metric shows what happens after).
+constexpr int kSettleSteps = 20;
+
 struct EpisodeMetrics {
   bool success = false;
   int steps = 0;
@@ -37,8 +41,13 @@ struct EpisodeMetrics {
   double mean_abs_force_n = 0;   // mean over control steps of |f| (step mean force)
   double peak_force_n = 0;       // max over control steps of |f|
   double error_angle_deg = 0;    // the drawn demonstration error of this episode
+  double hand_stiffness_n_per_m = 0;  // the drawn hand-weld stiffness of this episode
   double final_dir_error_deg = std::numeric_limits<double>::quiet_NaN();  // PR-PR, RV-RV
   double force_rmse_n = std::numeric_limits<double>::quiet_NaN();         // PC1-PC1
+  // PC1-PC1: the RMSE of the force along the true normal after the first kSettleSteps control
+  // steps (the transient): how steadily the wipe holds f_c once in contact.
+  double settled_rmse_n = std::numeric_limits<double>::quiet_NaN();
+  int settled_steps = 0;
   bool detached = false;                                                  // PC1-PC1
   bool overforce = false;  // a penalty condition (delta-collision / f_max) fired
   std::string failure;     // why it failed, e.g. "F-t > delta-collision at step 12"

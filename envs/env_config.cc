@@ -4,66 +4,192 @@
 
 namespace sa::envs {
 
+using skills::ContactSkill;
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// A randomised quantity: a number (fixed) or [lo, hi] (uniform per episode).
-Range ReadRange(ConfigReader& r, const std::string& key, Range def, double min, double max) {
-  if (r.Has(key) && r.node()[key].IsScalar()) {
-    double v = r.Double(key, def.first, min, max);
-    return {v, v};
+// One field list per config struct (the templates below), walked by a reader (strict YAML in)
+// and by a writer (resolved YAML out), so the two can never disagree on a key, a section or a
+// skill's set of keys.
+
+/// Reads fields: every accessor is ConfigReader's (ranges, position-naming errors).
+class FieldReader {
+ public:
+  explicit FieldReader(ConfigReader root) { stack_.push_back(std::move(root)); }
+  template <class Body>
+  void Section(const char* key, Body body) {
+    stack_.push_back(top().Child(key));
+    body();
+    stack_.pop_back();
   }
-  return r.Range(key, def, min, max);
+  void Num(const char* key, double& v, double min, double max) { v = top().Double(key, v, min, max); }
+  void Positive(const char* key, double& v) { v = top().PositiveDouble(key, v); }
+  void Int(const char* key, int& v, int min, int max) { v = top().Int32(key, v, min, max); }
+  /// A randomised quantity: a number (fixed) or [lo, hi] (uniform per episode).
+  void Range(const char* key, envs::Range& v, double min, double max) {
+    ConfigReader& r = top();
+    if (r.Has(key) && r.node()[key].IsScalar()) {
+      const double x = r.Double(key, v.first, min, max);
+      v = {x, x};
+    } else {
+      v = r.Range(key, v, min, max);
+    }
+  }
+  void Choice(const char* key, std::string& v, const std::vector<std::string>& choices) {
+    v = top().Choice(key, v, choices);
+  }
+  /// A bool stored as one of two words.
+  void Flag(const char* key, bool& v, const char* off, const char* on) {
+    v = top().Choice(key, v ? on : off, {off, on}) == on;
+  }
+  void Text(const char* key, std::string& v) { v = top().String(key, v); }
+  void Bool(const char* key, bool& v) { v = top().Bool(key, v); }
+  ConfigReader& top() { return stack_.back(); }
+
+ private:
+  std::vector<ConfigReader> stack_;
+};
+
+/// Writes fields as YAML, in the field list's order.
+class FieldWriter {
+ public:
+  explicit FieldWriter(YAML::Emitter& e) : e_(e) {}
+  template <class Body>
+  void Section(const char* key, Body body) {
+    e_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    body();
+    e_ << YAML::EndMap;
+  }
+  void Num(const char* key, double& v, double, double) { e_ << YAML::Key << key << YAML::Value << v; }
+  void Positive(const char* key, double& v) { e_ << YAML::Key << key << YAML::Value << v; }
+  void Int(const char* key, int& v, int, int) { e_ << YAML::Key << key << YAML::Value << v; }
+  void Range(const char* key, envs::Range& v, double, double) {
+    e_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v.first << v.second
+       << YAML::EndSeq;
+  }
+  void Choice(const char* key, std::string& v, const std::vector<std::string>&) {
+    e_ << YAML::Key << key << YAML::Value << v;
+  }
+  void Flag(const char* key, bool& v, const char* off, const char* on) {
+    e_ << YAML::Key << key << YAML::Value << (v ? on : off);
+  }
+  void Bool(const char* key, bool& v) { e_ << YAML::Key << key << YAML::Value << v; }
+  void Text(const char* key, std::string& v) {
+    if (!v.empty()) e_ << YAML::Key << key << YAML::Value << v;  // optional: absent when empty
+  }
+
+ private:
+  YAML::Emitter& e_;
+};
+
+/// Every key of an env config below `skill`, `model` and `termination` (paper section 4.2 for
+/// the scene, 4.3 for the skills' actions and thresholds).
+template <class F>
+void Fields(F& f, EnvConfig& c) {
+  CommonConfig& m = c.common;
+  const ContactSkill skill = m.skill;
+  const bool pc1 = skill == ContactSkill::kPc1Pc1;
+  f.Section("sim", [&] {
+    f.Num("timestep_s", m.timestep_s, 1e-5, 0.02);
+    f.Int("substeps", m.substeps, 1, 1000);
+  });
+  f.Section("episode", [&] {
+    f.Int("max_steps", m.max_steps, 1, 100000);
+    f.Num("step_m", m.step_m, 1e-5, 0.05);
+    f.Int("ramp_steps", m.ramp_steps, 0, 100);
+    f.Num("settle_s", m.settle_s, 0, 10);
+  });
+  f.Section("hand", [&] {
+    f.Positive("weld_stiffness_n_per_m", m.weld_stiffness_n_per_m);
+    f.Num("weld_damping_ratio_s", m.weld_damping_ratio_s, 0, 1);
+    f.Positive("wrist_stiffness_nm_per_rad", m.wrist_stiffness_nm_per_rad);
+    f.Num("impedance_d", m.impedance_d, 0.5, 0.95);
+  });
+  f.Section("contact", [&] {
+    f.Range("stiffness_n_per_m", m.contact_stiffness_n_per_m, 1, 1e7);
+    f.Num("damping_ratio_s", m.contact_damping_ratio_s, 0, 1);
+    f.Range("friction", m.friction, 0, 5);
+  });
+  f.Section("observation", [&] {
+    f.Num("noise_floor_n", m.noise_floor_n, 0, 100);
+    f.Positive("f_step_n", m.f_step_n);
+    f.Int("history_steps", m.history_steps, 0, 8);
+    if (pc1) f.Bool("error_integral", m.error_integral);
+  });
+  f.Section("randomisation", [&] {
+    f.Num("max_error_deg", m.max_error_deg, 0, 90);
+    f.Range("hand_stiffness_scale", m.hand_stiffness_scale, 0.05, 20);
+    if (skill == ContactSkill::kPrPr) {
+      f.Range("axis_tilt_deg", c.pr_pr.axis_tilt_deg, 0, 45);
+      f.Range("clearance_m", c.pr_pr.clearance_m, 0, 0.005);
+      f.Range("stop_travel_m", c.pr_pr.stop_travel_m, -1, 1);
+    } else if (skill == ContactSkill::kRvRv) {
+      f.Range("radius_m", c.rv_rv.radius_m, 0.1, 1.5);
+      f.Range("hinge_damping_nms", c.rv_rv.hinge_damping_nms, 0, 100);
+      f.Range("hinge_tilt_deg", c.rv_rv.hinge_tilt_deg, 0, 45);
+      f.Range("initial_angle_deg", c.rv_rv.initial_angle_deg, 0, 120);
+    } else {
+      f.Range("surface_tilt_deg", c.pc1.surface_tilt_deg, 0, 45);
+      f.Range("initial_force_n", c.pc1.initial_force_n, 0, 1000);
+    }
+  });
+  f.Section("thresholds", [&] {
+    f.Num("delta_zero_n", m.delta_zero_n, 0, kInf);
+    f.Positive("delta_collision_n", m.delta_collision_n);
+    f.Positive("safety_stop_n", m.safety_stop_n);
+    if (!pc1) f.Num("variant_delta_zero_n", m.variant_delta_zero_n, 0, kInf);
+    if (skill == ContactSkill::kPrPr) {
+      f.Num("goal_fraction", c.pr_pr.goal_fraction, 0, 1);
+      f.Num("goal_travel_m", c.pr_pr.goal_travel_m, 0, 1);
+    } else if (skill == ContactSkill::kRvRv) {
+      f.Num("goal_angle_deg", c.rv_rv.goal_angle_deg, 1, 120);
+    } else {
+      f.Positive("target_force_n", c.pc1.target_force_n);
+      f.Int("f_max", c.pc1.f_max, 1, 10000);
+      f.Choice("reward_force_error", c.pc1.reward_force_error, {"normal", "normal_floor", "paper"});
+    }
+  });
+  f.Section("action", [&] {
+    if (pc1) {
+      f.Num("dn_max_m", c.pc1.dn_max_m, 1e-6, 0.05);
+    } else {
+      f.Flag("mode", c.direction.direction_only, "direction_and_yield", "direction_only");
+      f.Num("dc_max", c.direction.dc_max, 1e-6, 1);
+      f.Num("yield_max_m", c.direction.yield_max_m, 0, 0.05);
+    }
+  });
+  if (!pc1) f.Section("reward", [&] { f.Num("yield_cost_n", c.direction.yield_cost_n, 0, 1000); });
+  f.Section("classical", [&] {
+    if (pc1) {
+      f.Num("kp_m_per_n", c.classical.kp_m_per_n, 0, 0.01);
+      f.Num("ki_m_per_n", c.classical.ki_m_per_n, 0, 0.01);
+    } else {
+      f.Num("direction_gain", c.classical.direction_gain, 0, 1);
+      f.Num("lateral_gain_m_per_n", c.classical.lateral_gain_m_per_n, 0, 0.01);
+      f.Num("dead_band_n", c.classical.dead_band_n, 0, 100);
+    }
+    f.Text("tuned", c.classical.tuned);
+  });
 }
 
-void ReadCommon(ConfigReader& r, CommonConfig& c) {
-  c.skill = r.Choice("skill", "", {"PR-PR", "RV-RV", "PC1-PC1"});
-  c.model_path = ResolveRelative(r.file(), r.RequiredString("model"));
-  const std::vector<std::string> variants =
-      c.skill == "PR-PR"   ? std::vector<std::string>{"PR-PR", "OP-PR", "PR-OP"}
-      : c.skill == "RV-RV" ? std::vector<std::string>{"RV-RV", "OR-RV", "RV-OR"}
-                           : std::vector<std::string>{"PC1-PC1"};
-  c.termination = r.Choice("termination", c.skill, variants);
+/// The defaults a terminal variant changes before its keys are read (section 4.3).
+void ApplyVariantDefaults(EnvConfig& c) {
+  if (c.common.termination == "PR-OP") c.pr_pr.stop_travel_m = {0.08, 0.15};  // the closed drawer
+  if (c.common.termination == "RV-OR") c.rv_rv.initial_angle_deg = {40, 60};  // the open door
+}
 
-  ConfigReader sim = r.Child("sim");
-  c.timestep_s = sim.Double("timestep_s", c.timestep_s, 1e-5, 0.02);
-  c.substeps = sim.Int32("substeps", c.substeps, 1, 1000);
-
-  ConfigReader ep = r.Child("episode");
-  c.max_steps = ep.Int32("max_steps", c.max_steps, 1, 100000);
-  c.step_m = ep.Double("step_m", c.step_m, 1e-5, 0.05);
-  c.ramp_steps = ep.Int32("ramp_steps", c.ramp_steps, 0, 100);
-  c.settle_s = ep.Double("settle_s", c.settle_s, 0, 10);
-
-  ConfigReader hand = r.Child("hand");
-  c.weld_stiffness_n_per_m = hand.PositiveDouble("weld_stiffness_n_per_m", c.weld_stiffness_n_per_m);
-  c.weld_damping_ratio_s = hand.Double("weld_damping_ratio_s", c.weld_damping_ratio_s, 0, 1);
-  c.wrist_stiffness_nm_per_rad =
-      hand.PositiveDouble("wrist_stiffness_nm_per_rad", c.wrist_stiffness_nm_per_rad);
-  c.impedance_d = hand.Double("impedance_d", c.impedance_d, 0.5, 0.95);
-
-  ConfigReader contact = r.Child("contact");
-  c.contact_stiffness_n_per_m =
-      ReadRange(contact, "stiffness_n_per_m", c.contact_stiffness_n_per_m, 1, 1e7);
-  c.contact_damping_ratio_s = contact.Double("damping_ratio_s", c.contact_damping_ratio_s, 0, 1);
-  c.friction = ReadRange(contact, "friction", c.friction, 0, 5);
-
-  ConfigReader obs = r.Child("observation");
-  c.noise_floor_n = obs.Double("noise_floor_n", c.noise_floor_n, 0, 100);
-  c.f_step_n = obs.PositiveDouble("f_step_n", c.f_step_n);
-  c.history_steps = obs.Int32("history_steps", c.history_steps, 0, 8);
-
-  ConfigReader th = r.Child("thresholds");
-  c.delta_zero_n = th.Double("delta_zero_n", c.delta_zero_n, 0, kInf);
-  if (c.skill != "PC1-PC1") {
-    c.variant_delta_zero_n = th.Double("variant_delta_zero_n", c.variant_delta_zero_n, 0, kInf);
-    if (c.termination != c.skill) c.delta_zero_n = c.variant_delta_zero_n;
+/// Merges `over` into `base` key by key (mappings recursively; anything else replaced).
+void Merge(YAML::Node base, const YAML::Node& over) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    YAML::Node b = base[key];
+    if (b && b.IsMap() && kv.second.IsMap())
+      Merge(b, kv.second);
+    else
+      base[key] = kv.second;
   }
-  c.delta_collision_n = th.PositiveDouble("delta_collision_n", c.delta_collision_n);
-  c.safety_stop_n = th.PositiveDouble("safety_stop_n", c.safety_stop_n);
-  if (c.delta_collision_n <= c.delta_zero_n)
-    th.Fail("delta_collision_n", "must exceed delta_zero_n");
 }
 
 }  // namespace
@@ -71,65 +197,65 @@ void ReadCommon(ConfigReader& r, CommonConfig& c) {
 EnvConfig ParseConfig(ConfigReader r) {
   EnvConfig c;
   c.file = r.file();
-  ReadCommon(r, c.common);
-  ConfigReader rnd = r.Child("randomisation");
-  c.common.max_error_deg = rnd.Double("max_error_deg", c.common.max_error_deg, 0, 90);
-  ConfigReader act = r.Child("action");
-  ConfigReader th = r.Child("thresholds");
-  ConfigReader cl = r.Child("classical");
-  const std::string& skill = c.common.skill;
-  if (skill == "PR-PR" || skill == "RV-RV") {
-    DirectionConfig& d = c.direction;
-    d.direction_only = act.Choice("mode", "direction_and_yield",
-                                  {"direction_and_yield", "direction_only"}) == "direction_only";
-    d.dc_max = act.Double("dc_max", d.dc_max, 1e-6, 1);
-    d.yield_max_m = act.Double("yield_max_m", d.yield_max_m, 0, 0.05);
-    if (skill == "PR-PR") {
-      auto& p = c.pr_pr;
-      p.axis_tilt_deg = ReadRange(rnd, "axis_tilt_deg", p.axis_tilt_deg, 0, 45);
-      p.clearance_m = ReadRange(rnd, "clearance_m", p.clearance_m, 0, 0.005);
-      p.goal_fraction = th.Double("goal_fraction", p.goal_fraction, 0, 1);
-      if (c.common.termination == "PR-OP") p.stop_travel_m = {0.08, 0.15};
-      p.stop_travel_m = ReadRange(rnd, "stop_travel_m", p.stop_travel_m, -1, 1);
-      p.goal_travel_m = th.Double("goal_travel_m", p.goal_travel_m, 0, 1);
-    } else {
-      auto& p = c.rv_rv;
-      p.radius_m = ReadRange(rnd, "radius_m", p.radius_m, 0.1, 1.5);
-      p.hinge_damping_nms = ReadRange(rnd, "hinge_damping_nms", p.hinge_damping_nms, 0, 100);
-      p.hinge_tilt_deg = ReadRange(rnd, "hinge_tilt_deg", p.hinge_tilt_deg, 0, 45);
-      p.goal_angle_deg = th.Double("goal_angle_deg", p.goal_angle_deg, 1, 120);
-      if (c.common.termination == "RV-OR") p.initial_angle_deg = {40, 60};
-      p.initial_angle_deg = ReadRange(rnd, "initial_angle_deg", p.initial_angle_deg, 0, 120);
-    }
-    c.classical.direction_gain = cl.Double("direction_gain", c.classical.direction_gain, 0, 1);
-    c.classical.lateral_gain_m_per_n =
-        cl.Double("lateral_gain_m_per_n", c.classical.lateral_gain_m_per_n, 0, 0.01);
-    c.classical.dead_band_n = cl.Double("dead_band_n", c.classical.dead_band_n, 0, 100);
-  } else {
-    auto& p = c.pc1;
-    p.dn_max_m = act.Double("dn_max_m", p.dn_max_m, 1e-6, 0.05);
-    p.target_force_n = th.PositiveDouble("target_force_n", p.target_force_n);
-    p.f_max = th.Int32("f_max", p.f_max, 1, 10000);
-    p.reward_force_error =
-        th.Choice("reward_force_error", p.reward_force_error, {"normal", "normal_floor", "paper"});
-    p.surface_tilt_deg = ReadRange(rnd, "surface_tilt_deg", p.surface_tilt_deg, 0, 45);
-    p.initial_force_n = ReadRange(rnd, "initial_force_n", p.initial_force_n, 0, 1000);
-    c.classical.kp_m_per_n = cl.Double("kp_m_per_n", c.classical.kp_m_per_n, 0, 0.01);
-    c.classical.ki_m_per_n = cl.Double("ki_m_per_n", c.classical.ki_m_per_n, 0, 0.01);
-  }
-  c.classical.tuned = cl.String("tuned", "");
+  CommonConfig& m = c.common;
+  m.skill = *skills::ContactSkillOf(r.Choice("skill", "", skills::ContactSkillNames()));
+  m.model_path = ResolveRelative(r.file(), r.RequiredString("model"));
+  m.termination = r.Choice("termination", skills::Name(m.skill), skills::Terminations(m.skill));
+  ApplyVariantDefaults(c);
+  FieldReader reader(r);
+  Fields(reader, c);
+  // The terminal variants judge contact along the motion with their own delta-zero.
+  if (m.skill != ContactSkill::kPc1Pc1 && m.termination != skills::Name(m.skill))
+    m.delta_zero_n = m.variant_delta_zero_n;
+  if (m.delta_collision_n <= m.delta_zero_n)
+    r.Child("thresholds").Fail("delta_collision_n", "must exceed delta_zero_n");
   r.Finish();
   return c;
 }
 
 EnvConfig LoadEnvConfig(const std::string& path) { return ParseConfig(ConfigReader::FromFile(path)); }
 
-EnvConfig LoadEnvConfig(const std::string& path, const std::string& termination) {
-  if (termination.empty()) return LoadEnvConfig(path);
+EnvConfig LoadEnvConfig(const std::string& path, const std::string& termination,
+                        const EnvOverrides& overrides) {
+  if (termination.empty() && overrides.empty()) return LoadEnvConfig(path);
   ConfigReader r = ConfigReader::FromFile(path);
-  YAML::Node node = r.node();
-  node["termination"] = termination;
-  return ParseConfig(ConfigReader(node, path, ""));
+  YAML::Node node = YAML::Clone(r.node());
+  if (!overrides.empty()) Merge(node, overrides.node);
+  if (!termination.empty()) node["termination"] = termination;
+  if (overrides.empty()) return ParseConfig(ConfigReader(node, path, ""));
+  try {
+    return ParseConfig(ConfigReader(node, path, ""));
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (with the overrides of " + overrides.source + ")");
+  }
+}
+
+void EnvOverrides::Set(const std::string& assignment, const std::string& option) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == assignment.size())
+    throw InputError(option + " '" + assignment + "': expected KEY=VALUE, e.g. hand.impedance_d=0.8");
+  std::vector<std::string> keys;
+  std::stringstream ss(assignment.substr(0, eq));
+  for (std::string k; std::getline(ss, k, '.');) {
+    if (k.empty()) throw InputError(option + " '" + assignment + "': an empty key in the path");
+    keys.push_back(k);
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError(option + " '" + assignment + "': the value is not YAML (" + e.msg + ")");
+  }
+  if (!node.IsMap()) node.reset(YAML::Node(YAML::NodeType::Map));
+  // Built from the leaf up: YAML::Node's operator= assigns through a handle, never rebinds it.
+  YAML::Node leaf = value;
+  for (size_t i = keys.size(); i-- > 0;) {
+    YAML::Node parent(YAML::NodeType::Map);
+    parent[keys[i]] = leaf;
+    leaf.reset(parent);
+  }
+  Merge(node, leaf);
+  if (source.empty()) source = option;
 }
 
 EnvConfig ParseEnvConfig(const std::string& yaml_text, const std::string& name) {
@@ -137,88 +263,15 @@ EnvConfig ParseEnvConfig(const std::string& yaml_text, const std::string& name) 
 }
 
 std::string EnvConfigToYaml(const EnvConfig& c) {
+  EnvConfig copy = c;  // the field list takes references; writing changes nothing
   YAML::Emitter e;
-  auto range = [&](const char* k, Range v) {
-    e << YAML::Key << k << YAML::Value << YAML::Flow << YAML::BeginSeq << v.first << v.second
-      << YAML::EndSeq;
-  };
-  const CommonConfig& m = c.common;
   e << YAML::BeginMap;
-  e << YAML::Key << "skill" << YAML::Value << m.skill;
-  e << YAML::Key << "model" << YAML::Value << m.model_path;
-  e << YAML::Key << "termination" << YAML::Value << m.termination;
-  e << YAML::Key << "sim" << YAML::Value << YAML::BeginMap << YAML::Key << "timestep_s"
-    << YAML::Value << m.timestep_s << YAML::Key << "substeps" << YAML::Value << m.substeps
-    << YAML::EndMap;
-  e << YAML::Key << "episode" << YAML::Value << YAML::BeginMap << YAML::Key << "max_steps"
-    << YAML::Value << m.max_steps << YAML::Key << "step_m" << YAML::Value << m.step_m << YAML::Key
-    << "ramp_steps" << YAML::Value << m.ramp_steps << YAML::Key << "settle_s" << YAML::Value
-    << m.settle_s << YAML::EndMap;
-  e << YAML::Key << "hand" << YAML::Value << YAML::BeginMap << YAML::Key
-    << "weld_stiffness_n_per_m" << YAML::Value << m.weld_stiffness_n_per_m << YAML::Key
-    << "weld_damping_ratio_s" << YAML::Value << m.weld_damping_ratio_s << YAML::Key
-    << "wrist_stiffness_nm_per_rad" << YAML::Value << m.wrist_stiffness_nm_per_rad << YAML::Key
-    << "impedance_d" << YAML::Value << m.impedance_d << YAML::EndMap;
-  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
-  range("stiffness_n_per_m", m.contact_stiffness_n_per_m);
-  e << YAML::Key << "damping_ratio_s" << YAML::Value << m.contact_damping_ratio_s;
-  range("friction", m.friction);
+  e << YAML::Key << "skill" << YAML::Value << skills::Name(c.common.skill);
+  e << YAML::Key << "model" << YAML::Value << c.common.model_path;
+  e << YAML::Key << "termination" << YAML::Value << c.common.termination;
+  FieldWriter writer(e);
+  Fields(writer, copy);
   e << YAML::EndMap;
-  e << YAML::Key << "observation" << YAML::Value << YAML::BeginMap << YAML::Key << "noise_floor_n"
-    << YAML::Value << m.noise_floor_n << YAML::Key << "f_step_n" << YAML::Value << m.f_step_n
-    << YAML::Key << "history_steps" << YAML::Value << m.history_steps << YAML::EndMap;
-  e << YAML::Key << "randomisation" << YAML::Value << YAML::BeginMap << YAML::Key
-    << "max_error_deg" << YAML::Value << m.max_error_deg;
-  if (m.skill == "PR-PR") {
-    range("axis_tilt_deg", c.pr_pr.axis_tilt_deg);
-    range("clearance_m", c.pr_pr.clearance_m);
-    range("stop_travel_m", c.pr_pr.stop_travel_m);
-  } else if (m.skill == "RV-RV") {
-    range("radius_m", c.rv_rv.radius_m);
-    range("hinge_damping_nms", c.rv_rv.hinge_damping_nms);
-    range("hinge_tilt_deg", c.rv_rv.hinge_tilt_deg);
-    range("initial_angle_deg", c.rv_rv.initial_angle_deg);
-  } else {
-    range("surface_tilt_deg", c.pc1.surface_tilt_deg);
-    range("initial_force_n", c.pc1.initial_force_n);
-  }
-  e << YAML::EndMap;
-  e << YAML::Key << "thresholds" << YAML::Value << YAML::BeginMap << YAML::Key << "delta_zero_n"
-    << YAML::Value << m.delta_zero_n << YAML::Key << "delta_collision_n" << YAML::Value
-    << m.delta_collision_n << YAML::Key << "safety_stop_n" << YAML::Value << m.safety_stop_n;
-  if (m.skill != "PC1-PC1")
-    e << YAML::Key << "variant_delta_zero_n" << YAML::Value << m.variant_delta_zero_n;
-  if (m.skill == "PR-PR")
-    e << YAML::Key << "goal_fraction" << YAML::Value << c.pr_pr.goal_fraction << YAML::Key
-      << "goal_travel_m" << YAML::Value << c.pr_pr.goal_travel_m;
-  if (m.skill == "RV-RV") e << YAML::Key << "goal_angle_deg" << YAML::Value << c.rv_rv.goal_angle_deg;
-  if (m.skill == "PC1-PC1")
-    e << YAML::Key << "target_force_n" << YAML::Value << c.pc1.target_force_n << YAML::Key
-      << "f_max" << YAML::Value << c.pc1.f_max << YAML::Key << "reward_force_error"
-      << YAML::Value << c.pc1.reward_force_error;
-  e << YAML::EndMap;
-  e << YAML::Key << "action" << YAML::Value << YAML::BeginMap;
-  if (m.skill == "PC1-PC1") {
-    e << YAML::Key << "dn_max_m" << YAML::Value << c.pc1.dn_max_m;
-  } else {
-    const DirectionConfig& d = c.direction;
-    e << YAML::Key << "mode" << YAML::Value
-      << (d.direction_only ? "direction_only" : "direction_and_yield");
-    e << YAML::Key << "dc_max" << YAML::Value << d.dc_max;
-    e << YAML::Key << "yield_max_m" << YAML::Value << d.yield_max_m;
-  }
-  e << YAML::EndMap;
-  e << YAML::Key << "classical" << YAML::Value << YAML::BeginMap;
-  if (m.skill == "PC1-PC1") {
-    e << YAML::Key << "kp_m_per_n" << YAML::Value << c.classical.kp_m_per_n << YAML::Key
-      << "ki_m_per_n" << YAML::Value << c.classical.ki_m_per_n;
-  } else {
-    e << YAML::Key << "direction_gain" << YAML::Value << c.classical.direction_gain << YAML::Key
-      << "lateral_gain_m_per_n" << YAML::Value << c.classical.lateral_gain_m_per_n << YAML::Key
-      << "dead_band_n" << YAML::Value << c.classical.dead_band_n;
-  }
-  if (!c.classical.tuned.empty()) e << YAML::Key << "tuned" << YAML::Value << c.classical.tuned;
-  e << YAML::EndMap << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
 
@@ -231,15 +284,16 @@ skills::AgentConfig AgentConfigFrom(const EnvConfig& c) {
   a.noise_floor_n = c.common.noise_floor_n;
   a.f_step_n = c.common.f_step_n;
   a.history_steps = c.common.history_steps;
-  if (a.skill == "PC1-PC1") {
+  if (a.skill == ContactSkill::kPc1Pc1) {
     a.target_force_n = c.pc1.target_force_n;
     a.dn_max_m = c.pc1.dn_max_m;
     a.f_max = c.pc1.f_max;
+    a.error_integral = c.common.error_integral;
   } else {
     a.direction_only = c.direction.direction_only;
     a.dc_max = c.direction.dc_max;
     a.yield_max_m = c.direction.yield_max_m;
-    a.turn_hand = a.skill == "RV-RV";
+    a.turn_hand = a.skill == ContactSkill::kRvRv;
   }
   return a;
 }

@@ -13,7 +13,7 @@ using Range = std::pair<double, double>;
 
 /// Settings every contact-skill scene shares (paper section 4.2).
 struct CommonConfig {
-  std::string skill;            // "PR-PR", "RV-RV", "PC1-PC1": the trained policy's skill
+  skills::ContactSkill skill = skills::ContactSkill::kPrPr;  // the trained policy's skill
   // The skill whose termination the episode uses (section 4.3: a trained policy reused with
   // another termination): PR-PR, OP-PR (drawer-open), PR-OP (drawer-close); RV-RV, OR-RV
   // (door-open), RV-OR (door-close); PC1-PC1.
@@ -30,6 +30,9 @@ struct CommonConfig {
   double weld_damping_ratio_s = 0.02;  // C/K
   double wrist_stiffness_nm_per_rad = 1250;
   double impedance_d = 0.9;
+  // Per episode the weld stiffness (and with it the damping: C/K fixed) is the nominal one
+  // scaled by a factor drawn from this range: robots' hand couplings differ from 5 kN/m.
+  Range hand_stiffness_scale{1, 1};
   // Contact spring-damper, per contact point, drawn per episode.
   Range contact_stiffness_n_per_m{20000, 20000};
   double contact_damping_ratio_s = 0.002;  // C/K
@@ -41,6 +44,7 @@ struct CommonConfig {
   // history_steps (observation, applied action) pairs, newest first, so a memoryless policy can
   // form rates and sums (a PI law in velocity form needs one step). 0: the paper's observation.
   int history_steps = 0;
+  bool error_integral = false;  // PC1-PC1: append the observed normal error's running sum
   // Demonstration error: the observed direction is the true one tilted by an angle drawn
   // uniformly in [0, max_error_deg] about a random perpendicular axis.
   double max_error_deg = 15;
@@ -60,6 +64,11 @@ struct DirectionConfig {
   bool direction_only = false;  // action: direction_only (paper's exact action) or direction_and_yield
   double dc_max = 0.05;         // |dc| per component at action 1
   double yield_max_m = 0.005;   // lateral yield per component at action 1 (norm clamped to step_m)
+  // Reward -|f| - yield_cost_n |a_yield| (N per unit of the yield action's norm): the yield is the
+  // compliance around the skill's frame, the direction estimate c_t is the frame (section 4.3:
+  // the action corrects c); a free yield lets a policy track the constraint by yielding with c_t
+  // left far off the true direction, which a robot's hand orientation then follows. 0: -|f| only.
+  double yield_cost_n = 0;
 };
 
 struct PrPrConfig {
@@ -111,11 +120,23 @@ struct EnvConfig {
   ClassicalConfig classical;
 };
 
+/// Keys of an env config replaced from outside its file (a train config's `env_overrides`,
+/// `eval --set`): a YAML mapping of the env config's shape, merged over the file's mapping key by
+/// key before the strict read, so an unknown key or a bad value is refused as in the file.
+struct EnvOverrides {
+  YAML::Node node;     // a mapping (or null: none)
+  std::string source;  // where the overrides come from, for messages ("configs/train/x.yaml")
+  /// Parses "a.b.c=value" (value as YAML scalar) into the mapping; InputError naming `option`.
+  void Set(const std::string& assignment, const std::string& option);
+  bool empty() const { return !node || node.size() == 0; }
+};
+
 /// Reads an env config strictly (InputError naming file:line:column and key).
 EnvConfig LoadEnvConfig(const std::string& path);
 /// As above with the config's `termination` replaced (a terminal variant, e.g. "OP-PR"), so the
-/// variant's defaults apply; an empty string keeps the file's.
-EnvConfig LoadEnvConfig(const std::string& path, const std::string& termination);
+/// variant's defaults apply (an empty string keeps the file's), and `overrides` merged in.
+EnvConfig LoadEnvConfig(const std::string& path, const std::string& termination,
+                        const EnvOverrides& overrides = {});
 EnvConfig ParseEnvConfig(const std::string& yaml_text, const std::string& name);
 /// Every key with its resolved value, as YAML.
 std::string EnvConfigToYaml(const EnvConfig& c);

@@ -19,7 +19,7 @@ EvalResult Evaluate(const EnvConfig& cfg, const policies::Controller& controller
   std::vector<std::unique_ptr<policies::Controller>> ctrls;
   for (int i = 0; i < threads; ++i) ctrls.push_back(controller.Clone());
   EvalResult res;
-  res.env = cfg.common.skill;
+  res.skill = cfg.common.skill;
   res.controller = controller.name();
   res.options = opt;
   res.episodes.resize(opt.episodes);
@@ -53,11 +53,11 @@ EvalResult Evaluate(const EnvConfig& cfg, const policies::Controller& controller
   return res;
 }
 
-EvalSummary Summarise(const std::string& skill, const std::vector<EpisodeMetrics>& eps) {
+EvalSummary Summarise(skills::ContactSkill skill, const std::vector<EpisodeMetrics>& eps) {
   EvalSummary s;
   s.episodes = static_cast<int>(eps.size());
   if (eps.empty()) return s;
-  double steps = 0, force_sum = 0, sq_err = 0, dir_err = 0;
+  double steps = 0, force_sum = 0, sq_err = 0, dir_err = 0, settled_sq = 0, settled_steps = 0;
   int success = 0, detached = 0, over = 0;
   std::vector<double> peaks;
   for (const auto& e : eps) {
@@ -67,6 +67,10 @@ EvalSummary Summarise(const std::string& skill, const std::vector<EpisodeMetrics
     steps += e.steps;
     force_sum += e.mean_abs_force_n * e.steps;
     if (std::isfinite(e.force_rmse_n)) sq_err += e.force_rmse_n * e.force_rmse_n * e.steps;
+    if (std::isfinite(e.settled_rmse_n)) {
+      settled_sq += e.settled_rmse_n * e.settled_rmse_n * e.settled_steps;
+      settled_steps += e.settled_steps;
+    }
     if (std::isfinite(e.final_dir_error_deg)) dir_err += e.final_dir_error_deg;
     peaks.push_back(e.peak_force_n);
     s.mean_return += e.episode_return;
@@ -79,8 +83,9 @@ EvalSummary Summarise(const std::string& skill, const std::vector<EpisodeMetrics
   s.overforce_rate = over / n;
   s.mean_return /= n;
   s.mean_steps = steps / n;
-  if (skill == "PC1-PC1") {
+  if (skill == skills::ContactSkill::kPc1Pc1) {
     s.force_rmse_n = steps > 0 ? std::sqrt(sq_err / steps) : 0;
+    if (settled_steps > 0) s.settled_rmse_n = std::sqrt(settled_sq / settled_steps);
     s.detach_rate = detached / n;
   } else {
     s.final_dir_error_deg = dir_err / n;
@@ -88,18 +93,38 @@ EvalSummary Summarise(const std::string& skill, const std::vector<EpisodeMetrics
   return s;
 }
 
+std::string FailureCondition(const std::string& failure) {
+  std::string out;
+  int depth = 0;
+  for (size_t i = 0; i < failure.size(); ++i) {
+    const char ch = failure[i];
+    if (ch == '(') {
+      ++depth;
+      if (!out.empty() && out.back() == ' ') out.pop_back();
+    } else if (ch == ')') {
+      depth = std::max(0, depth - 1);
+    } else if (depth == 0) {
+      out += ch;
+    }
+  }
+  const size_t at = out.find(" at step ");
+  if (at != std::string::npos) out.erase(at);
+  return out;
+}
+
 Json SummaryJson(const EvalResult& r) {
   const EvalSummary& s = r.summary;
   Json j;
-  j["env"] = r.env;
+  j["env"] = skills::Name(r.skill);
   j["controller"] = r.controller;
   j["episodes"] = s.episodes;
   j["seed"] = static_cast<int64_t>(r.options.seed);
   j["success_rate"] = s.success_rate;
   j["mean_abs_force_n"] = s.mean_abs_force_n;
   j["p95_peak_force_n"] = s.p95_peak_force_n;
-  if (r.env == "PC1-PC1") {
+  if (r.skill == skills::ContactSkill::kPc1Pc1) {
     j["force_rmse_n"] = s.force_rmse_n;
+    if (std::isfinite(s.settled_rmse_n)) j["settled_rmse_n"] = s.settled_rmse_n;
     j["detach_rate"] = s.detach_rate;
     j["overforce_rate"] = s.overforce_rate;
   } else {
@@ -108,12 +133,26 @@ Json SummaryJson(const EvalResult& r) {
   }
   j["mean_return"] = s.mean_return;
   j["mean_steps"] = s.mean_steps;
-  // Why episodes failed: the first penalty's reason (without its step) or the missed goal.
-  std::map<std::string, int> reasons;
-  for (const auto& e : r.episodes)
-    if (!e.success) ++reasons[e.failure.substr(0, e.failure.find(" at step "))];
-  Json failures = Json::MakeObject();
-  for (const auto& [k, v] : reasons) failures[k] = v;
+  // Why episodes failed, grouped by the condition (the reason without its values and step),
+  // with a count and the first episode's full text as an example.
+  struct Group {
+    int count = 0;
+    std::string example;
+  };
+  std::map<std::string, Group> groups;
+  for (const auto& e : r.episodes) {
+    if (e.success) continue;
+    Group& g = groups[FailureCondition(e.failure)];
+    if (g.count++ == 0) g.example = e.failure;
+  }
+  Json failures = Json::MakeArray();
+  for (const auto& [condition, g] : groups) {
+    Json f;
+    f["condition"] = condition;
+    f["count"] = g.count;
+    f["example"] = g.example;
+    failures.Push(f);
+  }
   j["failures"] = failures;
   // Each failed episode (its index k reproduces it: EpisodeSeed(seed, 0, k)), with its step.
   Json failed = Json::MakeArray();

@@ -27,6 +27,7 @@ struct EvalSummary {
   double p95_peak_force_n = 0;    // 95th percentile over episodes of the peak |f|
   double final_dir_error_deg = std::numeric_limits<double>::quiet_NaN();  // mean (PR-PR, RV-RV)
   double force_rmse_n = std::numeric_limits<double>::quiet_NaN();         // pooled (PC1-PC1)
+  double settled_rmse_n = std::numeric_limits<double>::quiet_NaN();  // pooled after kSettleSteps
   double detach_rate = std::numeric_limits<double>::quiet_NaN();
   double overforce_rate = 0;      // a penalty condition fired
   double mean_return = 0;
@@ -34,7 +35,7 @@ struct EvalSummary {
 };
 
 struct EvalResult {
-  std::string env;         // skill name
+  skills::ContactSkill skill = skills::ContactSkill::kPrPr;
   std::string controller;  // controller name
   EvalOptions options;
   std::vector<EpisodeMetrics> episodes;
@@ -44,8 +45,12 @@ struct EvalResult {
 
 EvalResult Evaluate(const EnvConfig& cfg, const policies::Controller& controller,
                     const EvalOptions& opt);
-EvalSummary Summarise(const std::string& skill, const std::vector<EpisodeMetrics>& episodes);
+EvalSummary Summarise(skills::ContactSkill skill, const std::vector<EpisodeMetrics>& episodes);
 
+/// A failure's condition: its text without the measured values in parentheses and the step,
+/// e.g. "penalty: F-t > delta-collision (23.1 N > 20 N) at step 12" -> "penalty: F-t >
+/// delta-collision" (the report counts failures by it).
+std::string FailureCondition(const std::string& failure);
 /// The summary as JSON with the issue's field names (env, controller, episodes, seed, ...).
 Json SummaryJson(const EvalResult& r);
 

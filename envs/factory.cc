@@ -8,11 +8,13 @@
 namespace sa::envs {
 
 std::unique_ptr<Env> MakeContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base) {
-  const std::string& s = cfg.common.skill;
+  const std::string s = skills::Name(cfg.common.skill);
   try {
-    if (s == "PR-PR") return std::make_unique<PrPrEnv>(cfg, base);
-    if (s == "RV-RV") return std::make_unique<RvRvEnv>(cfg, base);
-    if (s == "PC1-PC1") return std::make_unique<Pc1Pc1Env>(cfg, base);
+    switch (cfg.common.skill) {
+      case skills::ContactSkill::kPrPr: return std::make_unique<PrPrEnv>(cfg, base);
+      case skills::ContactSkill::kRvRv: return std::make_unique<RvRvEnv>(cfg, base);
+      case skills::ContactSkill::kPc1Pc1: return std::make_unique<Pc1Pc1Env>(cfg, base);
+    }
   } catch (const ModelElementMissing& e) {  // an MJCF that does not fit the skill
     throw InputError(cfg.common.model_path + ": does not fit the skill " + s + " (" + cfg.file +
                      "): " + e.what());

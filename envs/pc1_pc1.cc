@@ -45,6 +45,7 @@ void Pc1Pc1Env::Reset(uint64_t episode_seed, double* obs) {
   demo.wipe_direction =
       (Vec3::UnitX() - Vec3::UnitX().dot(demo.normal) * demo.normal).normalized();
   sum_sq_err_ = 0;
+  settled_sq_err_ = 0;
   travel_ = 0;
   planned_travel_ = 0;
   for (int t = 0; t < cc.max_steps; ++t) planned_travel_ += skills::StepLength(agent_cfg_, t);
@@ -70,6 +71,11 @@ StepResult Pc1Pc1Env::Step(const double* action, double* obs) {
   const double err = f_normal_true - pc.target_force_n;
   sum_sq_err_ += err * err;
   metrics_.force_rmse_n = std::sqrt(sum_sq_err_ / t_);
+  if (t_ > kSettleSteps) {
+    settled_sq_err_ += err * err;
+    metrics_.settled_steps = t_ - kSettleSteps;
+    metrics_.settled_rmse_n = std::sqrt(settled_sq_err_ / metrics_.settled_steps);
+  }
 
   // The skill's conditions (skills/ library): F-u > delta-collision or F-u < delta-zero (detached)
   // along the observed normal; S = goal-s AND T = goal-t when the wipe's planned path (t_max

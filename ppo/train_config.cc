@@ -7,6 +7,22 @@
 namespace sa::ppo {
 
 namespace {
+/// Records every key below `r` as read (they belong to the env config, whose strict reader
+/// checks them); a leaf must be a number, a word or a list of numbers.
+void MarkEnvOverridesRead(ConfigReader& r) {
+  for (const auto& kv : r.node()) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap()) {
+      ConfigReader child = r.Child(key);
+      MarkEnvOverridesRead(child);
+    } else if (kv.second.IsSequence()) {
+      r.Doubles(key, {});
+    } else {
+      r.String(key, "");
+    }
+  }
+}
+
 TrainConfig Parse(ConfigReader& r) {
   TrainConfig c;
   c.file = r.file();
@@ -15,8 +31,11 @@ TrainConfig Parse(ConfigReader& r) {
   c.n_envs = r.Int32("n_envs", c.n_envs, 1, 4096);
   c.total_steps = r.Int("total_steps", c.total_steps, 1);
   c.seed = static_cast<uint64_t>(r.Int("seed", static_cast<int64_t>(c.seed), 0));
-  ConfigReader ov = r.Child("env_overrides");
-  c.env_max_error_deg = ov.Double("max_error_deg", c.env_max_error_deg, 0, 90);
+  if (r.Has("env_overrides")) {
+    ConfigReader ov = r.Child("env_overrides");
+    MarkEnvOverridesRead(ov);  // checked key by key when the env config is read with them
+    c.env_overrides = YAML::Clone(ov.node());
+  }
 
   ConfigReader p = r.Child("ppo");
   c.n_steps = p.Int32("n_steps", c.n_steps, 1, 1 << 20);
@@ -93,7 +112,11 @@ std::string TrainConfig::ToYaml() const {
     << "n_envs: " << n_envs << "\n"
     << "total_steps: " << total_steps << "\n"
     << "seed: " << seed << "\n";
-  if (env_max_error_deg >= 0) o << "env_overrides:\n  max_error_deg: " << env_max_error_deg << "\n";
+  if (env_overrides && env_overrides.size() > 0) {
+    YAML::Emitter e;
+    e << YAML::Flow << env_overrides;
+    o << "env_overrides: " << e.c_str() << "\n";
+  }
   o << "ppo:\n"
     << "  n_steps: " << n_steps << "\n"
     << "  batch_size: " << batch_size << "\n"

@@ -1,6 +1,8 @@
 // The training configuration (configs/train/*.yaml), read strictly (docs/architecture.md habit 3).
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,7 +17,9 @@ struct TrainConfig {
   uint64_t seed = 1;
   // env_overrides: the training distribution may be wider than the env config's (evaluation)
   // one, so the policy also meets the edge of the evaluated range (domain randomisation margin).
-  double env_max_error_deg = -1;  // >= 0: replaces the env's randomisation.max_error_deg
+  // A mapping of the env config's shape merged over it (envs::EnvOverrides), e.g.
+  // {randomisation: {max_error_deg: 28, hand_stiffness_scale: [0.5, 2]}}; empty: none.
+  YAML::Node env_overrides;
 
   // ppo: (SB3 PPO names and defaults)
   int n_steps = 2048;      // per env and rollout

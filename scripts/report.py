@@ -88,29 +88,110 @@ def sweep_plot(data, out):
     plt.close(fig)
 
 
-def write_html(data, out_dir):
-    keys = [k for k in data["runs"][0] if k not in ("traces", "sweep", "env")]
+def stiffness_plot(data, out):
+    runs = [r for r in data["runs"] if r.get("stiffness_sweep")]
+    if not runs:
+        return False
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    for run in runs:
+        x = [p["hand_stiffness_n_per_m"] for p in run["stiffness_sweep"]]
+        y = [p["success_rate"] for p in run["stiffness_sweep"]]
+        ax.plot(x, y, "o-", color=color(run["controller"]), label=run["controller"])
+    ax.set_xscale("log")
+    ax.set_xlabel("hand-coupling stiffness [N/m] (log)")
+    ax.set_ylabel("success rate (50 episodes)")
+    ax.set_ylim(-0.03, 1.03)
+    ax.set_title(f'{data["env"]}: success against the hand-coupling stiffness')
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return True
+
+
+# Summary columns: (JSON key, header, format). Lists (failures, failed episodes) get sections.
+COLUMNS = [("controller", "controller", "{}"), ("episodes", "episodes", "{}"),
+           ("success_rate", "success", "{:.3f}"), ("mean_abs_force_n", "mean |f| [N]", "{:.2f}"),
+           ("p95_peak_force_n", "p95 peak [N]", "{:.1f}"), ("force_rmse_n", "force RMSE [N]", "{:.2f}"),
+           ("settled_rmse_n", "settled RMSE [N]", "{:.2f}"),
+           ("final_dir_error_deg", "final dir. error [deg]", "{:.1f}"),
+           ("detach_rate", "detach", "{:.3f}"), ("overforce_rate", "overforce", "{:.3f}"),
+           ("penalty_rate", "penalty", "{:.3f}"), ("mean_steps", "mean steps", "{:.1f}"),
+           ("mean_return", "mean return", "{:.2f}")]
+
+
+def summary_table(runs):
+    cols = [c for c in COLUMNS if any(c[0] in r for r in runs)]
+    head = "".join(f"<th>{html.escape(h)}</th>" for _, h, _ in cols)
     rows = []
-    for run in data["runs"]:
+    for run in runs:
         cells = []
-        for k in keys:
-            v = run.get(k)
-            cells.append(f"<td>{v:.3f}</td>" if isinstance(v, float) else f"<td>{html.escape(str(v))}</td>")
+        for key, _, fmt in cols:
+            v = run.get(key)
+            text = "" if v is None else (fmt.format(v) if not isinstance(v, str) else v)
+            cells.append(f"<td>{html.escape(text)}</td>")
         rows.append("<tr>" + "".join(cells) + "</tr>")
-    head = "".join(f"<th>{html.escape(k)}</th>" for k in keys)
+    return f"<table><tr>{head}</tr>{''.join(rows)}</table>"
+
+
+def failures_section(runs):
+    rows = []
+    for run in runs:
+        fails = run.get("failures") or []
+        if isinstance(fails, dict):  # a report from before the grouping: {text: count}
+            fails = [{"condition": k, "count": v, "example": k} for k, v in fails.items()]
+        for f in sorted(fails, key=lambda f: -f["count"]):
+            rows.append(f"<tr><td>{html.escape(run['controller'])}</td>"
+                        f"<td>{html.escape(f['condition'])}</td><td>{f['count']}</td>"
+                        f"<td class=l>{html.escape(f['example'])}</td></tr>")
+    if not rows:
+        return "<p>No episode failed.</p>"
+    return ("<table><tr><th>controller</th><th>condition</th><th>episodes</th>"
+            "<th>example</th></tr>" + "".join(rows) + "</table>")
+
+
+def failed_episodes_section(runs):
+    parts = []
+    for run in runs:
+        eps = run.get("failed_episodes") or []
+        if not eps:
+            continue
+        rows = "".join(f"<tr><td>{e['episode']}</td><td>{e['error_angle_deg']:.1f}</td>"
+                       f"<td>{e['peak_force_n']:.1f}</td><td class=l>{html.escape(e['failure'])}</td></tr>"
+                       for e in eps)
+        parts.append(f"<details><summary>{html.escape(run['controller'])}: {len(eps)} failed "
+                     f"episodes</summary><table><tr><th>episode</th><th>error [deg]</th>"
+                     f"<th>peak |f| [N]</th><th>failure</th></tr>{rows}</table></details>")
+    if not parts:
+        return "<p>None.</p>"
+    return ("<p>Episode k reproduces with <code>--seed</code> and episode index k.</p>"
+            + "".join(parts))
+
+
+def write_html(data, out_dir, stiffness):
+    runs = data["runs"]
     extra = ""
     if (out_dir / "training.png").exists():
         extra = '<h2>Training curve</h2><img src="training.png">'
+    stiff = ('<h2>Success against the hand-coupling stiffness</h2><img src="stiffness.png">'
+             if stiffness else "")
     page = f"""<!doctype html><html><head><meta charset="utf-8"><title>{data['env']} report</title>
-<style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}
-td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}</style></head><body>
+<style>body{{font-family:sans-serif;margin:2em;max-width:80em}}table{{border-collapse:collapse;margin-bottom:1em}}
+td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}td.l{{text-align:left}}
+details{{margin:0.3em 0}}</style></head><body>
 <h1>{html.escape(data['env'])}: evaluation report</h1>
 <p>Env config: <code>{html.escape(data['config'])}</code>. Same episodes for every controller.</p>
-<table><tr>{head}</tr>{''.join(rows)}</table>
+{summary_table(runs)}
 <h2>Force profiles</h2><img src="force_profiles.png">
 <h2>Direction estimate</h2><img src="direction.png">
 <h2>Success against the demonstration error</h2><img src="sweep.png">
+{stiff}
+<h2>Failures by condition</h2>
+{failures_section(runs)}
 {extra}
+<h2>Failed episodes</h2>
+{failed_episodes_section(runs)}
 </body></html>"""
     (out_dir / "index.html").write_text(page)
 
@@ -121,7 +202,8 @@ def main():
     force_profiles(data, out_dir / "force_profiles.png")
     direction_plot(data, out_dir / "direction.png")
     sweep_plot(data, out_dir / "sweep.png")
-    write_html(data, out_dir)
+    stiffness = stiffness_plot(data, out_dir / "stiffness.png")
+    write_html(data, out_dir, stiffness)
 
 
 if __name__ == "__main__":

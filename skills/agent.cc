@@ -15,9 +15,23 @@ using Eigen::Vector3d;
 constexpr int kDirectionObsDim = 7;  // c (3), fhat (3), f_desc
 constexpr int kWipeObsDim = 10;      // n (3), d (3), dfhat (3), f_desk
 constexpr double kMaxForceSteps = 100;  // PR-PR, RV-RV: f_desc saturates here
+constexpr double kMaxErrorSum = 200;    // PC1-PC1's err_sum saturates here, N (anti-windup)
+
+int SceneObsDim(const AgentConfig& cfg) {
+  if (cfg.skill != ContactSkill::kPc1Pc1) return kDirectionObsDim;
+  return kWipeObsDim + (cfg.error_integral ? 1 : 0);
+}
+
+/// The normal force error F-u - f_c as the wipe's observation shows it (unit df and whole f_step
+/// bins, the bin's centre): what a PI law on the observation integrates (envs/baselines.cc).
+double ObservedNormalError(const AgentConfig& cfg, const AgentState& s, const double* obs) {
+  const Vector3d u(obs[6], obs[7], obs[8]);
+  if (u.squaredNorm() < 0.5) return 0;
+  return u.dot(s.n) * (obs[9] + 0.5) * cfg.f_step_n;
+}
 
 int ActDim(const AgentConfig& cfg) {
-  if (cfg.skill == "PC1-PC1") return 1;
+  if (cfg.skill == ContactSkill::kPc1Pc1) return 1;
   return cfg.direction_only ? 3 : 6;
 }
 
@@ -52,11 +66,39 @@ void AppendHistory(const AgentState& s, double* obs) {
 
 }  // namespace
 
+const char* Name(ContactSkill skill) {
+  switch (skill) {
+    case ContactSkill::kPrPr: return "PR-PR";
+    case ContactSkill::kRvRv: return "RV-RV";
+    case ContactSkill::kPc1Pc1: return "PC1-PC1";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& Terminations(ContactSkill skill) {
+  static const std::vector<std::string> pr{"PR-PR", "OP-PR", "PR-OP"};
+  static const std::vector<std::string> rv{"RV-RV", "OR-RV", "RV-OR"};
+  static const std::vector<std::string> pc{"PC1-PC1"};
+  return skill == ContactSkill::kPrPr ? pr : skill == ContactSkill::kRvRv ? rv : pc;
+}
+
+const std::vector<std::string>& ContactSkillNames() {
+  static const std::vector<std::string> names{"PR-PR", "RV-RV", "PC1-PC1"};
+  return names;
+}
+
+std::optional<ContactSkill> ContactSkillOf(std::string_view name) {
+  for (ContactSkill s : {ContactSkill::kPrPr, ContactSkill::kRvRv, ContactSkill::kPc1Pc1})
+    for (const std::string& t : Terminations(s))
+      if (name == t) return s;
+  return std::nullopt;
+}
+
 AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::string& name) {
   // The ranges are envs/env_config.cc's; Finish() is not called: the scene's keys stay unread.
   ConfigReader r = ConfigReader::FromString(env_config_yaml, name);
   AgentConfig c;
-  c.skill = r.Choice("skill", "", {"PR-PR", "RV-RV", "PC1-PC1"});
+  c.skill = *ContactSkillOf(r.Choice("skill", "", ContactSkillNames()));
   ConfigReader ep = r.Child("episode");
   c.max_steps = ep.Int32("max_steps", c.max_steps, 1, 100000);
   c.step_m = ep.Double("step_m", c.step_m, 1e-5, 0.05);
@@ -67,26 +109,28 @@ AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::stri
   c.history_steps = obs.Int32("history_steps", c.history_steps, 0, 8);
   ConfigReader act = r.Child("action");
   ConfigReader th = r.Child("thresholds");
-  if (c.skill == "PC1-PC1") {
+  if (c.skill == ContactSkill::kPc1Pc1) {
     c.dn_max_m = act.Double("dn_max_m", c.dn_max_m, 1e-6, 0.05);
     c.target_force_n = th.PositiveDouble("target_force_n", c.target_force_n);
     c.f_max = th.Int32("f_max", c.f_max, 1, 10000);
+    c.error_integral = obs.Bool("error_integral", c.error_integral);
   } else {
     c.direction_only = act.Choice("mode", "direction_and_yield",
                                   {"direction_and_yield", "direction_only"}) == "direction_only";
     c.dc_max = act.Double("dc_max", c.dc_max, 1e-6, 1);
     c.yield_max_m = act.Double("yield_max_m", c.yield_max_m, 0, 0.05);
-    c.turn_hand = c.skill == "RV-RV";
+    c.turn_hand = c.skill == ContactSkill::kRvRv;
   }
   return c;
 }
 
 AgentSpec MakeAgentSpec(const AgentConfig& cfg) {
   AgentSpec spec;
-  spec.skill = cfg.skill;
+  spec.skill = Name(cfg.skill);
   std::vector<std::string> obs;
-  if (cfg.skill == "PC1-PC1") {
+  if (cfg.skill == ContactSkill::kPc1Pc1) {
     obs = {"n_x", "n_y", "n_z", "d_x", "d_y", "d_z", "dfhat_x", "dfhat_y", "dfhat_z", "f_desk"};
+    if (cfg.error_integral) obs.push_back("err_sum");
     spec.act_names = {"d_n"};
   } else {
     obs = {"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"};
@@ -114,8 +158,9 @@ double StepLength(const AgentConfig& cfg, int t) {
 
 void BeginEpisode(const AgentConfig& cfg, const Vector3d& p_start, const Quaterniond& q_start,
                   const Demonstration& demo, AgentState* s, double* obs) {
-  s->wipe = cfg.skill == "PC1-PC1";
-  s->scene_obs_dim = s->wipe ? kWipeObsDim : kDirectionObsDim;
+  s->wipe = cfg.skill == ContactSkill::kPc1Pc1;
+  s->scene_obs_dim = SceneObsDim(cfg);
+  s->err_sum = 0;
   s->act_dim = ActDim(cfg);
   s->t = 0;
   s->c = demo.direction;
@@ -127,6 +172,7 @@ void BeginEpisode(const AgentConfig& cfg, const Vector3d& p_start, const Quatern
   s->history.assign(static_cast<size_t>(cfg.history_steps) * entry, 0.0);
   s->last_action.assign(s->act_dim, 0.0);
   WriteSceneObs(cfg, *s, Vector3d::Zero(), obs);
+  if (s->scene_obs_dim > kWipeObsDim) obs[kWipeObsDim] = 0;
   // Before the first step the history holds the first observation with zero actions (at rest).
   for (size_t e = 0; e < s->history.size(); e += entry)
     std::copy(obs, obs + s->scene_obs_dim, s->history.begin() + e);
@@ -176,6 +222,11 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
 
 void Observe(const AgentConfig& cfg, const Vector3d& f, AgentState* s, double* obs) {
   WriteSceneObs(cfg, *s, f, obs);
+  if (s->scene_obs_dim > kWipeObsDim) {
+    s->err_sum = std::clamp(s->err_sum + ObservedNormalError(cfg, *s, obs), -kMaxErrorSum,
+                            kMaxErrorSum);
+    obs[kWipeObsDim] = s->err_sum;
+  }
   if (s->history.empty()) return;
   // Newest first: shift the entries back by one and put (o_t, a_t) in front.
   const int entry = s->scene_obs_dim + s->act_dim;

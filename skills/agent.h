@@ -19,18 +19,35 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "skills/reward.h"
 
 namespace sa::skills {
 
+/// The three contact skills a trained agent performs (paper section 4.2): prismatic (drawer,
+/// peg), revolute (door) and planar-contact (wipe) interstate-free motions.
+enum class ContactSkill { kPrPr, kRvRv, kPc1Pc1 };
+
+/// "PR-PR", "RV-RV", "PC1-PC1".
+const char* Name(ContactSkill skill);
+/// The skill of a name or of one of its terminal variants (section 4.3: "OP-PR" and "PR-OP" run
+/// the PR-PR agent, "OR-RV" and "RV-OR" the RV-RV agent); nullopt for any other skill.
+std::optional<ContactSkill> ContactSkillOf(std::string_view skill_or_variant);
+/// The terminations an agent of `skill` is evaluated with, its own first: PR-PR OP-PR PR-OP,
+/// RV-RV OR-RV RV-OR, PC1-PC1.
+const std::vector<std::string>& Terminations(ContactSkill skill);
+/// The three skills' names, for a config's `skill` choice.
+const std::vector<std::string>& ContactSkillNames();
+
 /// What a skill agent needs to know of its environment config. envs/ fills it from its EnvConfig
 /// (envs::AgentConfigFrom), the executor from the env config stored in a policy file
 /// (ParseAgentConfig). Defaults are the env config's defaults.
 struct AgentConfig {
-  std::string skill;          ///< "PR-PR", "RV-RV" or "PC1-PC1"
+  ContactSkill skill = ContactSkill::kPrPr;
   int max_steps = 40;         ///< t_max, control steps (PC1-PC1's planned wipe length)
   double step_m = 0.005;      ///< displacement per control step along the motion direction
   int ramp_steps = 3;         ///< speed ramp 1/(n+1), 2/(n+1), ... over the first n steps
@@ -46,6 +63,10 @@ struct AgentConfig {
   double target_force_n = 10;   ///< f_c
   double dn_max_m = 0.003;      ///< displacement along the observed normal at action 1
   int f_max = 15;               ///< the observed f_desk saturates at f_max + 1
+  /// PC1-PC1: the observation also holds the running sum of the normal force error the
+  /// observation shows (the integral a PI law keeps: the policy can learn one, section 4.3's
+  /// f_c held without the steady error a memoryless law leaves).
+  bool error_integral = false;
 
   friend bool operator==(const AgentConfig&, const AgentConfig&) = default;
 };
@@ -82,6 +103,7 @@ struct AgentState {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();  ///< PR-PR, RV-RV: direction estimate c_t
   Eigen::Vector3d n = Eigen::Vector3d::Zero();  ///< PC1-PC1: observed normal
   Eigen::Vector3d d = Eigen::Vector3d::Zero();  ///< PC1-PC1: wipe direction
+  double err_sum = 0;            ///< PC1-PC1 with error_integral: sum of the observed F-u - f_c, N
   Eigen::Vector3d p_cmd = Eigen::Vector3d::Zero();             ///< commanded hand position
   Eigen::Quaterniond q_cmd = Eigen::Quaterniond::Identity();  ///< commanded hand orientation
   std::vector<double> history;      ///< history_steps x (scene obs, clipped action), newest first
@@ -121,7 +143,9 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
 /// just decoded, newest first) appended. Call once per DecodeAction.
 /// - PR-PR, RV-RV: c_t (3), f/|f| (3, zero below noise_floor_n), min(floor(|f|/f_step), 100).
 /// - PC1-PC1: n (3), d (3), df/|df| (3, df = f - f_c n, zero below the noise floor),
-///   f_desk = min(floor(|df|/f_step), f_max + 1).
+///   f_desk = min(floor(|df|/f_step), f_max + 1); with error_integral also err_sum, the sum
+///   over the episode of the normal error the observation encodes, (df/|df|).n (f_desk + 1/2)
+///   f_step, clipped to +-kMaxErrorSum.
 void Observe(const AgentConfig& cfg, const Eigen::Vector3d& f, AgentState* state, double* obs);
 
 /// PC1-PC1's f_desk before saturation: floor(|f - f_c n| / f_step) for the state's normal n.

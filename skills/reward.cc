@@ -1,6 +1,7 @@
 #include "skills/reward.h"
 
 #include <cmath>
+#include <cstring>
 #include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
@@ -99,6 +100,19 @@ class Writer {
   size_t used_ = 0;
 };
 
+// The significant digits (3 or more) that print a measured value differently from its
+// threshold, so a reason never reads "20 N > 20 N" (20.04 N against 20 N). Stack only.
+int DigitsApart(double value, double threshold) {
+  if (value == threshold) return 3;
+  char a[40], b[40];
+  for (int digits = 3; digits < 12; ++digits) {
+    std::snprintf(a, sizeof a, "%.*g", digits, value);
+    std::snprintf(b, sizeof b, "%.*g", digits, threshold);
+    if (std::strcmp(a, b) != 0) return digits;
+  }
+  return 12;
+}
+
 // "F-t > delta-collision (23.1 N > 20 N)" or "S = goal-s (|S - goal-s| = 0.002 m <= 0.005 m)".
 void AppendTerm(Writer& w, Atom atom, const AtomValue& v, const Measurements& m) {
   w.AppendAtom(atom);
@@ -113,13 +127,15 @@ void AppendTerm(Writer& w, Atom atom, const AtomValue& v, const Measurements& m)
     return;
   }
   const char* op = v.holds ? v.op : (v.op[0] == '<' ? (v.op[1] ? ">" : ">=") : "<=");
+  const int d = DigitsApart(v.lhs, v.rhs);
   if (atom.predicate == Predicate::kAtGoal) {
-    w.Append(" (|%c - goal-%c| = %.3g %s %s %.3g %s)", axis, low, v.lhs, v.unit, op, v.rhs, v.unit);
+    w.Append(" (|%c - goal-%c| = %.*g %s %s %.3g %s)", axis, low, d, v.lhs, v.unit, op, v.rhs,
+             v.unit);
   } else if (atom.predicate == Predicate::kFeatureGap) {
-    w.Append(" (|%c - feature-%c| = %.3g %s %s %.3g %s)", axis, low, v.lhs, v.unit, op, v.rhs,
+    w.Append(" (|%c - feature-%c| = %.*g %s %s %.3g %s)", axis, low, d, v.lhs, v.unit, op, v.rhs,
              v.unit);
   } else {
-    w.Append(" (%.3g %s %s %.3g %s)", v.lhs, v.unit, op, v.rhs, v.unit);
+    w.Append(" (%.*g %s %s %.3g %s)", d, v.lhs, v.unit, op, v.rhs, v.unit);
   }
 }
 

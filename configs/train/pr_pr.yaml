@@ -8,7 +8,8 @@ env_overrides:
   # Train on demonstration errors up to 16.5 deg, 10% beyond the evaluated 15 deg. Without it
   # the seed-1 policy jams in one 14.8 deg episode of the quality bar (267 N peak, which alone
   # adds ~0.1 N to the mean |f|: 1.10x classical); with it no failure (docs/training.md).
-  max_error_deg: 16.5
+  randomisation:
+    max_error_deg: 16.5
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
   batch_size: 256         # minibatch

@@ -33,7 +33,7 @@ TEST(AgentConfig, EveryEnvConfigRoundTripsAndNamesTheEnvsSpaces) {
     const EnvConfig cfg = LoadEnvConfig(kRoot + "/configs/envs/" + name + ".yaml");
     const skills::AgentConfig a = AgentConfigFrom(cfg);
     EXPECT_EQ(skills::ParseAgentConfig(EnvConfigToYaml(cfg), name), a) << name;
-    EXPECT_EQ(a.turn_hand, cfg.common.skill == "RV-RV") << name;
+    EXPECT_EQ(a.turn_hand, cfg.common.skill == skills::ContactSkill::kRvRv) << name;
     const skills::AgentSpec spec = skills::MakeAgentSpec(a);
     const EnvSpec env_spec = MakeEnvs(cfg, 1)[0]->spec();
     EXPECT_EQ(spec.skill, env_spec.name) << name;

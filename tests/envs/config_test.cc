@@ -120,14 +120,63 @@ TEST(Cli, TrainAppliesEnvOverrides) {
   const std::string src = SA_SOURCE_DIR, bin = SA_BINARY_DIR;
   const std::string cfg = bin + "/tiny_overrides.yaml", run = bin + "/tiny_overrides_run";
   std::ofstream(cfg) << "env: " << src << "/configs/envs/pc1_pc1.yaml\n"
-                     << "n_envs: 2\ntotal_steps: 256\nenv_overrides:\n  max_error_deg: 12.5\n"
+                     << "n_envs: 2\ntotal_steps: 256\nenv_overrides:\n  randomisation:\n    max_error_deg: 12.5\n"
+                     << "    hand_stiffness_scale: [0.5, 2]\n"
                      << "ppo:\n  n_steps: 64\n  batch_size: 64\n  n_epochs: 1\n"
                      << "eval:\n  every_steps: 1000000\n  episodes: 1\n";
   std::system(("rm -rf " + run).c_str());
   ASSERT_EQ(RunCli("train " + cfg + " --out " + run + " --threads 1 --quiet"), 0);
   const std::string saved = ReadText(run + "/env_config.yaml");
   EXPECT_NE(saved.find("max_error_deg: 12.5"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("hand_stiffness_scale: [0.5, 2]"), std::string::npos) << saved;
   EXPECT_NE(ReadText(run + "/config.yaml").find("max_error_deg: 12.5"), std::string::npos);
+}
+
+// Overrides (a train config's env_overrides, eval --set) are read as strictly as the file: an
+// unknown key or a value out of range names the key and where the override came from.
+TEST(EnvConfig, OverridesAreMergedAndCheckedStrictly) {
+  const std::string src = SA_SOURCE_DIR;
+  const std::string path = src + "/configs/envs/pr_pr.yaml";
+  EnvOverrides ov;
+  ov.Set("randomisation.max_error_deg=25.5", "--set");
+  ov.Set("hand.weld_stiffness_n_per_m=2500", "--set");
+  ov.Set("contact.friction=[0.5, 0.8]", "--set");
+  const EnvConfig c = LoadEnvConfig(path, "", ov);
+  EXPECT_EQ(c.common.max_error_deg, 25.5);
+  EXPECT_EQ(c.common.weld_stiffness_n_per_m, 2500);
+  EXPECT_EQ(c.common.friction, Range(0.5, 0.8));
+  EXPECT_EQ(c.common.impedance_d, LoadEnvConfig(path).common.impedance_d);  // the rest: the file's
+  for (const char* bad : {"hand.weld_stiffnes=2500", "randomisation.max_error_deg=95",
+                          "hand.impedance_d=stiff"}) {
+    EnvOverrides b;
+    b.Set(bad, "--set");
+    try {
+      LoadEnvConfig(path, "", b);
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      const std::string what = e.what(), key = std::string(bad).substr(0, std::string(bad).find('='));
+      EXPECT_NE(what.find(key), std::string::npos) << what;
+      EXPECT_NE(what.find("--set"), std::string::npos) << what;
+    }
+  }
+  EnvOverrides b;
+  for (const char* malformed : {"max_error_deg", "=3", "a..b=1", "hand.impedance_d="})
+    EXPECT_THROW(b.Set(malformed, "--set"), InputError) << malformed;
+}
+
+// The writer and the reader walk one field list: every resolved config reads back as itself,
+// for every skill and terminal variant.
+TEST(EnvConfig, ResolvedYamlRoundTripsForEverySkillAndVariant) {
+  const std::string src = SA_SOURCE_DIR;
+  for (const char* name : {"pr_pr", "rv_rv", "pc1_pc1"}) {
+    const std::string path = src + "/configs/envs/" + name + ".yaml";
+    const EnvConfig base = LoadEnvConfig(path);
+    for (const std::string& t : skills::Terminations(base.common.skill)) {
+      const EnvConfig c = LoadEnvConfig(path, t);
+      const std::string yaml = EnvConfigToYaml(c);
+      EXPECT_EQ(EnvConfigToYaml(ParseEnvConfig(yaml, "resolved.yaml")), yaml) << name << " " << t;
+    }
+  }
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ TEST(Pretrained, PoliciesLoadAndSucceed) {
     const std::string root = SA_SOURCE_DIR;
     auto ctrl = policies::LoadPolicyController(root + "/models/policies/" + name + ".h5");
     EnvConfig cfg = LoadEnvConfig(root + "/configs/envs/" + name + ".yaml");
-    EXPECT_EQ(ctrl->policy().skill(), cfg.common.skill);
+    EXPECT_EQ(ctrl->policy().skill(), skills::Name(cfg.common.skill));
     // The file's inputs are the env's observation (e.g. the same history_steps).
     EXPECT_EQ(ctrl->policy().data().obs_names, MakeEnvs(cfg, 1)[0]->spec().obs_names) << name;
     EvalOptions o;
@@ -22,7 +22,7 @@ TEST(Pretrained, PoliciesLoadAndSucceed) {
     o.threads = 2;
     EvalResult r = Evaluate(cfg, *ctrl, o);
     EXPECT_GE(r.summary.success_rate, 0.95) << name;
-    if (cfg.common.skill == "PC1-PC1") {
+    if (cfg.common.skill == skills::ContactSkill::kPc1Pc1) {
       EXPECT_LT(r.summary.force_rmse_n, 2.0) << name;
     } else {
       EXPECT_LT(r.summary.mean_abs_force_n, 3.0) << name;

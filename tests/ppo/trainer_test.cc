@@ -157,22 +157,24 @@ TEST(TrainConfig, LogStdScheduleIsReadStrictly) {
   EXPECT_THROW(ParseTrainConfig(head + "  log_std_schedule: cosine\n", "t.yaml"), InputError);
 }
 
-TEST(TrainConfig, EnvOverridesAreReadStrictlyAndSaved) {
-  TrainConfig c = ParseTrainConfig("env: toy.yaml\nenv_overrides:\n  max_error_deg: 18\n", "t.yaml");
-  EXPECT_EQ(c.env_max_error_deg, 18);
-  // The resolved config round-trips.
-  EXPECT_EQ(ParseTrainConfig(c.ToYaml(), "t.yaml").env_max_error_deg, 18);
-  EXPECT_LT(ParseTrainConfig("env: toy.yaml\n", "t.yaml").env_max_error_deg, 0);  // none
-  for (const char* bad : {"env_overrides:\n  max_error_deg: 95\n",
-                          "env_overrides:\n  clearance_m: 0.001\n"}) {
-    try {
-      ParseTrainConfig(std::string("env: toy.yaml\n") + bad, "t.yaml");
-      FAIL() << "expected an InputError for " << bad;
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("t.yaml:3"), std::string::npos) << what;
-      EXPECT_NE(what.find("env_overrides"), std::string::npos) << what;
-    }
+TEST(TrainConfig, EnvOverridesAreKeptAndSaved) {
+  // env_overrides is a mapping of the env config's shape; the env config's strict reader checks
+  // its keys (tests/envs/config_test.cc), the train config keeps it and writes it back.
+  TrainConfig c = ParseTrainConfig(
+      "env: toy.yaml\nenv_overrides:\n  randomisation:\n    max_error_deg: 18\n"
+      "    hand_stiffness_scale: [0.5, 2]\n",
+      "t.yaml");
+  ASSERT_TRUE(c.env_overrides.IsMap());
+  EXPECT_EQ(c.env_overrides["randomisation"]["max_error_deg"].as<double>(), 18);
+  const TrainConfig back = ParseTrainConfig(c.ToYaml(), "t.yaml");
+  EXPECT_EQ(back.env_overrides["randomisation"]["max_error_deg"].as<double>(), 18);
+  EXPECT_EQ(back.env_overrides["randomisation"]["hand_stiffness_scale"][1].as<double>(), 2);
+  EXPECT_FALSE(ParseTrainConfig("env: toy.yaml\n", "t.yaml").env_overrides);  // none
+  try {
+    ParseTrainConfig("env: toy.yaml\nenv_overrides:\n  hand: {k: {x: [a]}}\n", "t.yaml");
+    FAIL() << "a non-numeric list is refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("env_overrides"), std::string::npos) << e.what();
   }
 }
 

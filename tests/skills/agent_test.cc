@@ -16,16 +16,16 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-AgentConfig Direction(const std::string& skill = "PR-PR") {
+AgentConfig Direction(ContactSkill skill = ContactSkill::kPrPr) {
   AgentConfig c;
   c.skill = skill;
-  c.turn_hand = skill == "RV-RV";
+  c.turn_hand = skill == ContactSkill::kRvRv;
   return c;  // step 5 mm, ramp 3, dc_max 0.05, yield_max 5 mm, floor 0.5 N, f_step 1 N
 }
 
 AgentConfig Wipe() {
   AgentConfig c;
-  c.skill = "PC1-PC1";
+  c.skill = ContactSkill::kPc1Pc1;
   return c;  // f_c 10 N, dn_max 3 mm, f_max 15
 }
 
@@ -126,7 +126,7 @@ TEST(Agent, DirectionOnlyHasNoYieldAndACancelledCorrectionKeepsTheDirection) {
 }
 
 TEST(Agent, RvRvTurnsTheHandWithTheDirection) {
-  const AgentConfig cfg = Direction("RV-RV");
+  const AgentConfig cfg = Direction(ContactSkill::kRvRv);
   AgentState s;
   const Quaterniond q0(Eigen::AngleAxisd(0.3, Vector3d::UnitZ()));
   Begin(cfg, AlongX(), &s, Vector3d::Zero(), q0);
@@ -245,7 +245,7 @@ TEST(Agent, StepCheckEvaluatesTheSkillsProgram) {
 }
 
 TEST(Agent, StepsAllocateNothingAfterBegin) {
-  for (const AgentConfig& base : {Direction("RV-RV"), Wipe()}) {
+  for (const AgentConfig& base : {Direction(ContactSkill::kRvRv), Wipe()}) {
     AgentConfig cfg = base;
     cfg.history_steps = 2;
     Demonstration demo;
@@ -253,7 +253,7 @@ TEST(Agent, StepsAllocateNothingAfterBegin) {
     demo.wipe_direction = Vector3d::UnitX();
     AgentState s;
     std::vector<double> obs = Begin(cfg, demo, &s);
-    const RewardProgram prog = CompileSkill(cfg.skill);
+    const RewardProgram prog = CompileSkill(Name(cfg.skill));
     const Thresholds th;
     const double a[6] = {0.1, -0.2, 0.3, 0.4, -0.5, 0.6};
     const uint64_t before = testing::AllocationCount();
@@ -263,7 +263,7 @@ TEST(Agent, StepsAllocateNothingAfterBegin) {
       CheckStep(prog, th, Vector3d(1, 2, 3), Vector3d::UnitX(), Vector3d::UnitY(),
                 Vector3d::UnitZ(), 0, 1, 0.01, false);
     }
-    EXPECT_EQ(testing::AllocationCount(), before) << cfg.skill;
+    EXPECT_EQ(testing::AllocationCount(), before) << Name(cfg.skill);
   }
 }
 

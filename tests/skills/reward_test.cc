@@ -72,6 +72,15 @@ TEST(Evaluate, CollisionPenaltyWithReason) {
       "penalty: F-t > delta-collision (23.1 N > 20 N); F-u > delta-collision (30 N > 20 N)");
 }
 
+TEST(Evaluate, AReasonPrintsAValueJustPastItsThresholdApartFromIt) {
+  RewardProgram p = CompileSkill("OR-RV");
+  Measurements m = InContact();
+  m.drag_minus_n[1] = 20.004;  // %.3g alone would print "20 N > 20 N"
+  EXPECT_STREQ(Evaluate(p, Th(), m).Reason(), "penalty: F-t > delta-collision (20.004 N > 20 N)");
+  m.drag_minus_n[1] = 20.4;
+  EXPECT_STREQ(Evaluate(p, Th(), m).Reason(), "penalty: F-t > delta-collision (20.4 N > 20 N)");
+}
+
 TEST(Evaluate, DrawerCloseTerminatesOnDragOnset) {
   // PR-OP (A2): "if F-s > delta-zero, reward" - the drawer reached its stop.
   RewardProgram p = CompileSkill("PR-OP");

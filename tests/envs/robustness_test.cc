@@ -1,0 +1,119 @@
+// Randomisation beyond the demonstration error (issue 12): the hand-coupling stiffness a robot
+// presents, the settled-error metric of the wipe, failures grouped by their condition.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "envs/baselines.h"
+#include "envs/evaluate.h"
+#include "envs/factory.h"
+
+namespace sa::envs {
+namespace {
+
+std::string Config(const char* name) {
+  return std::string(SA_SOURCE_DIR) + "/configs/envs/" + name + ".yaml";
+}
+
+EnvConfig WithOverride(const char* name, const std::vector<std::string>& sets) {
+  EnvOverrides ov;
+  for (const auto& s : sets) ov.Set(s, "test");
+  return LoadEnvConfig(Config(name), "", ov);
+}
+
+// The scale is drawn log-uniformly per episode within its range, and a fixed scale is exact.
+TEST(HandStiffness, DrawnLogUniformlyWithinTheScaleRange) {
+  EnvConfig cfg = WithOverride("pc1_pc1", {"randomisation.hand_stiffness_scale=[0.5, 2]"});
+  auto envs = MakeEnvs(cfg, 1);
+  std::vector<double> obs(envs[0]->spec().obs_dim);
+  std::vector<double> k;
+  for (uint64_t s = 0; s < 400; ++s) {
+    envs[0]->Reset(s, obs.data());
+    k.push_back(envs[0]->Metrics().hand_stiffness_n_per_m);
+  }
+  std::sort(k.begin(), k.end());
+  EXPECT_GE(k.front(), 2500 - 1e-9);
+  EXPECT_LE(k.back(), 10000 + 1e-9);
+  EXPECT_LT(k.front(), 2700);   // the range is covered at both ends
+  EXPECT_GT(k.back(), 9300);
+  EXPECT_NEAR(k[200], 5000, 600);  // log-uniform: the median is the geometric mean
+  EnvConfig fixed = WithOverride("pc1_pc1", {"randomisation.hand_stiffness_scale=0.5"});
+  auto one = MakeEnvs(fixed, 1);
+  one[0]->Reset(7, obs.data());
+  EXPECT_EQ(one[0]->Metrics().hand_stiffness_n_per_m, 2500);
+}
+
+// The drawn stiffness is the stiffness the physics has: the wipe starts pressed with its drawn
+// initial force (the start pose is computed from the weld and contact springs in series), so a
+// softer or stiffer hand still starts at that force if, and only if, the weld has the drawn value
+// (a weld left at 5 kN/m would press 13 N at x0.4). The rest before the first step is 3 s: a soft
+// hand (x0.4: 2 kN/m under ~12 kg of apparent mass, damping ratio 0.13) rings for ~1 s, longer
+// than the episodes' 0.1 s settle.
+TEST(HandStiffness, TheDrawnStiffnessIsTheWeldsMeasuredStiffness) {
+  for (const char* scale : {"0.4", "1", "2.5"}) {
+    EnvConfig cfg = WithOverride("pc1_pc1", {std::string("randomisation.hand_stiffness_scale=") +
+                                                 scale,
+                                             "randomisation.initial_force_n=6",
+                                             "episode.settle_s=3",
+                                             "randomisation.max_error_deg=0",
+                                             "randomisation.surface_tilt_deg=0",
+                                             "contact.stiffness_n_per_m=20000"});
+    auto ctrl = MakeBaseline("open-loop", cfg);
+    EvalOptions o;
+    o.episodes = 3;
+    o.threads = 1;
+    o.trace_episodes = 3;
+    const EvalResult r = Evaluate(cfg, *ctrl, o);
+    for (const auto& trace : r.traces) {
+      ASSERT_FALSE(trace.empty());
+      // The first step slides 1/4 of a step along the board: the normal force is still ~6 N.
+      EXPECT_NEAR(trace[0].f_normal_n, 6.0, 0.9) << "scale " << scale;
+    }
+  }
+}
+
+// settled_rmse_n is the normal-force RMSE after the first kSettleSteps steps: for a PC1-PC1
+// episode it is at most the whole-episode RMSE plus the transient's share, and it is reported.
+TEST(SettledRmse, SkipsTheTransientOfEachWipe) {
+  EnvConfig cfg = LoadEnvConfig(Config("pc1_pc1"));
+  auto ctrl = MakeBaseline("classical", cfg);
+  EvalOptions o;
+  o.episodes = 10;
+  o.threads = 2;
+  o.trace_episodes = 10;
+  const EvalResult r = Evaluate(cfg, *ctrl, o);
+  for (size_t k = 0; k < r.episodes.size(); ++k) {
+    const EpisodeMetrics& e = r.episodes[k];
+    const auto& tr = r.traces[k];
+    ASSERT_GT(static_cast<int>(tr.size()), kSettleSteps) << k;
+    double sq = 0;
+    for (size_t t = kSettleSteps; t < tr.size(); ++t) {
+      const double err = tr[t].f_normal_n - cfg.pc1.target_force_n;
+      sq += err * err;
+    }
+    const int n = static_cast<int>(tr.size()) - kSettleSteps;
+    EXPECT_EQ(e.settled_steps, n);
+    EXPECT_NEAR(e.settled_rmse_n, std::sqrt(sq / n), 1e-9) << k;
+  }
+  EXPECT_TRUE(std::isfinite(r.summary.settled_rmse_n));
+  const Json j = SummaryJson(r);
+  EXPECT_NE(j.Dump().find("settled_rmse_n"), std::string::npos);
+  // The direction skills have no such metric.
+  EnvConfig pr = LoadEnvConfig(Config("pr_pr"));
+  auto cl = MakeBaseline("classical", pr);
+  o.trace_episodes = 0;
+  EXPECT_FALSE(std::isfinite(Evaluate(pr, *cl, o).summary.settled_rmse_n));
+}
+
+TEST(Failures, GroupedByTheirConditionWithoutValues) {
+  EXPECT_EQ(FailureCondition("penalty: F-t > delta-collision (23.1 N > 20 N) at step 12"),
+            "penalty: F-t > delta-collision");
+  EXPECT_EQ(FailureCondition("penalty: F-t > delta-collision (23.1 N > 20 N); F-u > "
+                             "delta-collision (30 N > 20 N) at step 3"),
+            "penalty: F-t > delta-collision; F-u > delta-collision");
+  EXPECT_EQ(FailureCondition("goal not reached"), "goal not reached");
+}
+
+}  // namespace
+}  // namespace sa::envs
