@@ -9,13 +9,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "cli/verb.h"
 #include "common/config.h"
 #include "common/json.h"
+#include "common/rng.h"
 #include "robots/ik.h"
 #include "robots/report.h"
 #include "robots/robot.h"
@@ -41,14 +41,14 @@ struct BenchArgs {
   int walk_steps = 200;
 };
 
-Eigen::VectorXd RandomQ(const Robot& robot, std::mt19937_64& rng, double margin) {
+Eigen::VectorXd RandomQ(const Robot& robot, sa::Rng& rng, double margin) {
   Eigen::VectorXd q(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
     const auto& j = robot.joints()[i];
     double lo = std::isfinite(j.lower) ? j.lower : -M_PI;
     double hi = std::isfinite(j.upper) ? j.upper : M_PI;
     const double shrink = margin * (hi - lo);
-    q[i] = std::uniform_real_distribution<double>(lo + shrink, hi - shrink)(rng);
+    q[i] = rng.Uniform(lo + shrink, hi - shrink);
   }
   return q;
 }
@@ -102,7 +102,7 @@ Stats BenchGlobal(std::shared_ptr<const Robot> robot, const BenchArgs& a) {
   o.seed = a.seed;
   IkSolver solver(robot, o);
   auto d = robot->MakeData();
-  std::mt19937_64 rng(a.seed);
+  sa::Rng rng(a.seed);
   Stats s;
   IkResult r;
   for (int i = 0; i < a.samples; ++i) {
@@ -117,9 +117,8 @@ Stats BenchGlobal(std::shared_ptr<const Robot> robot, const BenchArgs& a) {
 // One step of the reference walk: a smooth random joint direction scaled so that the tool moves
 // at most 5 mm and 1 deg (linearised with the Jacobian, then exact by FK).
 Eigen::VectorXd WalkStep(const Robot& robot, IkSolver& solver, const Eigen::VectorXd& q,
-                         Eigen::VectorXd* dir, std::mt19937_64& rng) {
-  std::normal_distribution<double> n01;
-  for (int i = 0; i < dir->size(); ++i) (*dir)[i] = 0.8 * (*dir)[i] + 0.6 * n01(rng);
+                         Eigen::VectorXd* dir, sa::Rng& rng) {
+  for (int i = 0; i < dir->size(); ++i) (*dir)[i] = 0.8 * (*dir)[i] + 0.6 * rng.Normal();
   const Eigen::VectorXd dx = solver.ToolJacobian(q) * (*dir);
   const double dp = dx.head<3>().norm(), dr = dx.tail<3>().norm();
   const double scale = std::min(0.005 / std::max(dp, 1e-12), (M_PI / 180) / std::max(dr, 1e-12));
@@ -136,7 +135,7 @@ Stats BenchTracking(std::shared_ptr<const Robot> robot, const BenchArgs& a, Json
   IkSolver solver(robot);
   IkSolver walker(robot);  // Jacobians for the reference walk (not timed)
   auto d = robot->MakeData();
-  std::mt19937_64 rng(a.seed + 1000003);
+  sa::Rng rng(a.seed + 1000003);
   Stats s;
   IkResult r;
   Eigen::VectorXd q_ref, q, dir = Eigen::VectorXd::Zero(robot->dof());

@@ -10,9 +10,9 @@
 #include "cli/verb.h"
 #include "common/config.h"
 #include "common/json.h"
+#include "common/rng.h"
 #include "ppo/learner.h"
 #include "ppo/model.h"
-#include "ppo/rng.h"
 
 namespace {
 
@@ -34,7 +34,7 @@ void Run(const Opts& o) {
   }
   if (o.batch < 2 || o.samples < o.batch) throw sa::InputError("need 2 <= --batch <= --samples");
   ParamLayout L(s);
-  Rng r(1);
+  sa::Rng r(1);
   Eigen::VectorXd p(L.size), g(L.size);
   InitParams(L, 0.0, r, p.data());
   const int N = o.samples;

@@ -3,19 +3,12 @@
 #include <algorithm>
 #include <cstring>
 
+#include "common/rng.h"
+
 namespace sa::envs {
 
-namespace {
-uint64_t SplitMix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-}  // namespace
-
 uint64_t EpisodeSeed(uint64_t seed, uint64_t env_index, uint64_t episode) {
-  return SplitMix64(SplitMix64(SplitMix64(seed) ^ env_index) ^ episode);
+  return SplitMix64(StreamSeed(seed, env_index) ^ episode);  // unchanged since the first runs
 }
 
 VecEnv::VecEnv(std::vector<std::unique_ptr<Env>> envs, int threads, int first_index)

@@ -9,6 +9,7 @@
 #endif
 
 #include "common/config.h"
+#include "common/rng.h"
 #include "executor/carrier.h"
 #include "skills/frames.h"
 #include "skills/reward.h"
@@ -51,26 +52,11 @@ constexpr double kLongTurnRad = 0.3;
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 
-/// Splitmix64 of (seed, k): trial k's generator seed, independent of threads and order.
-uint64_t TrialSeed(uint64_t seed, uint64_t k) {
-  uint64_t z = seed * 0x9E3779B97F4A7C15ull + k + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+/// Trial k's generator seed: from (seed, k) alone, so independent of threads and order.
+uint64_t TrialSeed(uint64_t seed, uint64_t k) { return StreamSeed(seed, k); }
 
-class Rng {
- public:
-  explicit Rng(uint64_t seed) : g_(seed) {}
-  // 53 random bits -> [0, 1): identical on every platform (unlike std distributions).
-  double Uniform(double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(g_() >> 11) * (1.0 / 9007199254740992.0));
-  }
-  double Uniform(const Range& r) { return Uniform(r.first, r.second); }
-
- private:
-  std::mt19937_64 g_;
-};
+/// Uniform in the range [first, second) (common/rng.h: identical on every platform).
+double UniformIn(Rng& rng, const Range& r) { return rng.Uniform(r.first, r.second); }
 
 /// The rotation TiltAbout applies (skills/frames.h), as a quaternion: it turns a task's wipe
 /// direction with its normal.
@@ -295,9 +281,9 @@ class TrialRunner {
     c_.SetCoupling(agent->coupling_stiffness_n_per_m, agent->coupling_damping_ratio_s,
                    agent->wrist_stiffness_nm_per_rad);
     auto mid = [](const Range& r) { return 0.5 * (r.first + r.second); };
-    const double k = opt_.randomize ? rng_->Uniform(agent->contact_stiffness_n_per_m)
+    const double k = opt_.randomize ? UniformIn(*rng_, agent->contact_stiffness_n_per_m)
                                     : mid(agent->contact_stiffness_n_per_m);
-    const double mu = opt_.randomize ? rng_->Uniform(agent->friction) : mid(agent->friction);
+    const double mu = opt_.randomize ? UniformIn(*rng_, agent->friction) : mid(agent->friction);
     c_.SetContacts(k, agent->contact_damping_ratio_s, mu);
   }
 
@@ -991,7 +977,7 @@ Json RunJson(const RunResult& r) {
   j["robot"] = r.robot;
   j["agents"] = r.agents;
   j["trials"] = static_cast<int64_t>(r.trials.size());
-  j["seed"] = static_cast<int64_t>(r.options.seed);
+  j["seed"] = r.options.seed;  // uint64, written exactly
   j["success_rate"] = sum.success_rate;
   Json fails = Json::MakeObject();
   for (const auto& [k, v] : sum.failures) fails[k] = v;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "policies/mlp.h"
-#include "ppo/rng.h"
+#include "common/rng.h"
 
 namespace sa::ppo {
 

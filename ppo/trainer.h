@@ -17,7 +17,7 @@
 #include "ppo/dist.h"
 #include "ppo/learner.h"
 #include "ppo/model.h"
-#include "ppo/rng.h"
+#include "common/rng.h"
 #include "ppo/running_stats.h"
 #include "ppo/train_config.h"
 

@@ -225,7 +225,7 @@ void IkSolver::RandomQ() {
   for (int i = 0; i < n_; ++i) {
     const double lo = std::isfinite(lower_[i]) ? lower_[i] : -kPi;
     const double hi = std::isfinite(upper_[i]) ? upper_[i] : kPi;
-    q_[i] = std::uniform_real_distribution<double>(lo, hi)(rng_);
+    q_[i] = rng_.Uniform(lo, hi);
   }
 }
 

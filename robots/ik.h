@@ -22,9 +22,9 @@
 
 #include <Eigen/Core>
 #include <memory>
-#include <random>
 #include <string>
 
+#include "common/rng.h"
 #include "robots/pose.h"
 #include "robots/robot.h"
 
@@ -93,7 +93,7 @@ class IkSolver {
   const IkOptions& options() const { return options_; }
   void set_options(const IkOptions& options) { options_ = options; }
   /// Reseeds the restart generator (global solves are deterministic given the seed).
-  void Reseed(uint64_t seed) { rng_.seed(seed); }
+  void Reseed(uint64_t seed) { rng_.Seed(seed); }
 
  private:
   static constexpr int kMax = Robot::kMaxDof;
@@ -123,7 +123,7 @@ class IkSolver {
   const mjModel* m_;
   MjDataPtr d_;
   IkOptions options_;
-  std::mt19937_64 rng_;
+  Rng rng_;
   int n_;
   VecN lower_, upper_;    // effective limits of the current solve
   VecN step_limit_;       // per-joint step limit

@@ -9,7 +9,7 @@
 #include "ppo/gae.h"
 #include "ppo/learner.h"
 #include "ppo/model.h"
-#include "ppo/rng.h"
+#include "common/rng.h"
 #include "ppo/running_stats.h"
 
 namespace sa::ppo {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "envs/env.h"
-#include "ppo/rng.h"
+#include "common/rng.h"
 
 namespace sa::ppo::testing {
 
