@@ -4,7 +4,7 @@ option(SA_PPO_NATIVE "Compile the PPO learner for the build machine's CPU (-marc
 
 set(sa_ppo_sources
   checkpoint.cc evaluate.cc gae.cc learner.cc model.cc running_stats.cc
-  train_config.cc trainer.cc)
+  sweep.cc train_config.cc trainer.cc)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run.cc)
   list(APPEND sa_ppo_sources run.cc)
 endif()

@@ -37,6 +37,7 @@ class SingleDist final : public Dist {
   std::vector<std::string> AllgatherStrings(const std::string& mine) override { return {mine}; }
   void Broadcast(std::string*) override {}
   bool AnyTrue(bool flag) override { return flag; }
+  void IdleBarrier() override {}
   [[noreturn]] void Abort(int code) override { std::exit(code); }
 };
 

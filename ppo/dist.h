@@ -47,6 +47,9 @@ class Dist {
   virtual void Broadcast(std::string* s) = 0;
   /// True on every rank when `flag` is true on any rank (the stop request after an iteration).
   virtual bool AnyTrue(bool flag) = 0;
+  /// Waits until every rank arrives here, sleeping rather than spinning (a rank that finished
+  /// its sweep jobs must not take the CPU from a rank still training on the same node).
+  virtual void IdleBarrier() = 0;
   /// Ends the whole job with `code` (after a message); no return. Alone: std::exit(code).
   [[noreturn]] virtual void Abort(int code) = 0;
 };

@@ -10,6 +10,7 @@
 #include "common/config.h"
 #include "envs/env_config.h"
 #include "envs/factory.h"
+#include "ppo/sweep.h"
 #include "ppo/train_config.h"
 #include "robots/robot.h"
 #ifdef SA_HAVE_EXECUTOR
@@ -35,6 +36,11 @@ void LoadTrain(const std::string& path) {
   sa::envs::LoadEnvConfig(c.env);
 }
 
+// A sweep file expands into jobs whose train and env configs all load.
+void LoadSweep(const std::string& path) {
+  EXPECT_FALSE(sa::ppo::ReadSweep(path, "runs/sweep_check").jobs.empty()) << path;
+}
+
 void LoadRobot(const std::string& path) { EXPECT_NE(sa::robots::Robot::Load(path), nullptr); }
 
 #ifdef SA_HAVE_EXECUTOR
@@ -48,6 +54,7 @@ TEST(ShippedConfigs, EveryConfigLoadsWithItsLoader) {
       {"envs", LoadEnv},
       {"train", LoadTrain},
       {"robots", LoadRobot},
+      {"sweeps", LoadSweep},
 #ifdef SA_HAVE_EXECUTOR
       {"tasks", LoadTask},
 #endif

@@ -1,7 +1,8 @@
 // MPI data-parallel training and distributed sweeps through the `skillagent` command (issue 14):
 // a tiny RV-RV training under `mpirun --oversubscribe -np 2` (and 4) equals 1 rank x 2 threads
 // bit for bit; a run started on 2 ranks resumes on 1 (and the other way) to the unbroken run's
-// state; a killed rank ends the job with a failure and leaves an intact checkpoint.
+// state; a sweep of 4 tiny jobs over 2 ranks gives the sequential table, and a second sweep reruns
+// nothing; a killed rank ends the job with a failure and leaves an intact checkpoint.
 // Skipped with a message when the build has no MPI or mpirun is not on PATH.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -211,6 +212,43 @@ TEST(MpiTrain, KilledRankFailsTheJobAndKeepsTheCheckpoint) {
   EXPECT_NO_THROW(sa::ppo::CheckpointData::Read(ckpt));
   ASSERT_EQ(Sh(Train(cfg, out, 2, "--resume --total-steps 3072"), d + "/resume.log"), 0)
       << Slurp(d + "/resume.log");
+}
+
+std::string TinySweep(const std::string& d) {
+  TinyConfig(d, "a", 1024);
+  TinyConfig(d, "b", 512);
+  const std::string path = d + "/sweep.yaml";
+  std::ofstream(path) << "seeds: [1, 2]\n"
+                      << "eval: {episodes: 8, seed: 12345, baseline: classical}\n"
+                      << "jobs:\n"
+                      << "  - {name: RV-RV, variant: a, config: a.yaml, bar: {ratio: 100}}\n"
+                      << "  - {name: RV-RV, variant: b, config: b.yaml,\n"
+                      << "     overrides: {env_overrides.randomisation.max_error_deg: 12}}\n";
+  return path;
+}
+
+TEST(MpiSweep, FourJobsOverTwoRanksGiveTheSequentialTable) {
+  REQUIRE_MPI();
+  const std::string d = Dir("sweep");
+  const std::string sweep = TinySweep(d);
+  const std::string seq = kBin + " sweep " + sweep + " --threads 1 --out " + d + "/seq";
+  const std::string par = Mpirun(2) + kBin + " sweep " + sweep + " --threads 1 --out " + d + "/par";
+  ASSERT_EQ(Sh(seq, d + "/seq.log"), 0) << Slurp(d + "/seq.log");
+  ASSERT_EQ(Sh(par, d + "/par.log"), 0) << Slurp(d + "/par.log");
+  const std::string table = Slurp(d + "/seq/table.tsv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 5) << table;  // header + 4 jobs
+  EXPECT_EQ(Slurp(d + "/par/table.tsv"), table);
+  const std::string times = Slurp(d + "/par/times.tsv");
+  EXPECT_NE(times.find("\t0\ttrained"), std::string::npos) << times;  // both ranks trained
+  EXPECT_NE(times.find("\t1\ttrained"), std::string::npos) << times;
+  // A finished job is not rerun: the second sweep reuses all four runs and gives the same table.
+  ASSERT_EQ(Sh(par, d + "/par2.log"), 0) << Slurp(d + "/par2.log");
+  EXPECT_EQ(Slurp(d + "/par/table.tsv"), table);
+  const std::string again = Slurp(d + "/par/times.tsv");
+  size_t reused = 0;
+  for (size_t at = again.find("reused"); at != std::string::npos; at = again.find("reused", at + 1))
+    ++reused;
+  EXPECT_EQ(reused, 4u) << again;
 }
 
 }  // namespace
