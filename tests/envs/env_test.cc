@@ -160,10 +160,11 @@ TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
     EvalResult open = Evaluate(cfg, *MakeBaseline("open-loop", cfg), o);
     EXPECT_GE(classical.summary.success_rate, 0.95) << name;
     EXPECT_LE(open.summary.success_rate, 0.4) << name;
-    EXPECT_LT(classical.summary.mean_abs_force_n * 2, open.summary.mean_abs_force_n + 1e-9 +
-              (cfg.common.skill == skills::ContactSkill::kPc1Pc1 ? 1e9 : 0)) << name;
     if (cfg.common.skill == skills::ContactSkill::kPc1Pc1) {
-      EXPECT_LT(classical.summary.force_rmse_n, 0.5 * open.summary.force_rmse_n);
+      // The wipe presses towards the target normal force either way: its measure is the error.
+      EXPECT_LT(classical.summary.force_rmse_n, 0.5 * open.summary.force_rmse_n) << name;
+    } else {
+      EXPECT_LT(classical.summary.mean_abs_force_n * 2, open.summary.mean_abs_force_n) << name;
     }
   }
 }

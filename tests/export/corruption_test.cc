@@ -40,7 +40,7 @@ TEST(PolicyFileCorruption, EveryTruncationIsRejected) {
 
 TEST(PolicyFileCorruption, EveryByteFlipIsRejected) {
   const std::string good = ValidImage();
-  int tried = 0;
+  int body_flips = 0, checksum_refusals = 0;
   // Every byte of the header and the first HDF5 metadata, then a sample (CRC-32 detects every
   // single-bit error anyway); the flipped bit varies.
 #ifdef SA_UNDER_ASAN
@@ -55,10 +55,14 @@ TEST(PolicyFileCorruption, EveryByteFlipIsRejected) {
     const std::string msg = LoadError(bad);
     ASSERT_FALSE(msg.empty()) << "flip at byte " << p << " accepted";
     ASSERT_EQ(msg.rfind("t.h5: ", 0), 0u) << msg;
+    if (p >= policies::format::kUserBlockSize) {
+      ++body_flips;
+      checksum_refusals += msg.find("file checksum mismatch") != std::string::npos;
+    }
     bad[p] ^= mask;
-    ++tried;
   }
-  EXPECT_GT(tried, 5000);
+  // Every flip behind the header is caught by the whole-file CRC-32, before HDF5 reads a byte.
+  EXPECT_EQ(checksum_refusals, body_flips);
   bad[good.size() - 100] ^= 0x40;
   EXPECT_REJECTED(bad, "file checksum mismatch");
 }
