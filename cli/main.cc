@@ -15,21 +15,23 @@ std::vector<Verb>& VerbRegistry() {
   return verbs;
 }
 
-std::vector<double> ParseNumberList(const std::string& text, const std::string& option) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      double v = std::stod(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-      out.push_back(v);
-    } catch (const std::exception&) {
-      throw InputError(option + ": '" + item + "' is not a number");
-    }
-  }
-  return out;
+CLI::Option* AddNumberList(CLI::App* cmd, const std::string& name, std::vector<double>& out,
+                           const std::string& help) {
+  // Runs on each item after the split; its message follows the option name in CLI11's error.
+  const CLI::Validator number(
+      [](std::string& item) {
+        double value = 0;
+        return CLI::detail::lexical_cast(item, value) ? std::string()
+                                                      : "'" + item + "' is not a number";
+      },
+      "");
+  return cmd->add_option(name, out, help)->delimiter(',')->allow_extra_args(false)->check(number);
+}
+
+std::string NumberListText(const std::vector<double>& v) {
+  std::ostringstream out;
+  for (size_t i = 0; i < v.size(); ++i) out << (i ? "," : "") << v[i];
+  return out.str();
 }
 
 }  // namespace sa::cli

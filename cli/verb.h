@@ -28,8 +28,15 @@ struct VerbRegistrar {
   }
 };
 
-/// Splits "1,2,3" into numbers; throws sa::InputError naming `option` on bad input.
-std::vector<double> ParseNumberList(const std::string& text, const std::string& option);
+/// Adds the option `name` (e.g. "--pos") taking a comma-separated list of numbers ("0.6,0,0.5"),
+/// split by CLI11's delimiter into `out` (kept as it is when the option is not given; repeated
+/// options append). An item that is not a number is refused while parsing, exit 2, naming the
+/// option and the item: "--pos: 'x' is not a number". CLI11 skips empty items ("1,,2" is 1,2).
+CLI::Option* AddNumberList(CLI::App* cmd, const std::string& name, std::vector<double>& out,
+                           const std::string& help);
+
+/// "0.6,0,0.5": a list of numbers as given on the command line (for messages).
+std::string NumberListText(const std::vector<double>& v);
 
 }  // namespace sa::cli
 

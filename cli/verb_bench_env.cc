@@ -16,7 +16,7 @@ namespace {
 
 struct BenchEnvArgs {
   std::string env;
-  std::string threads = "1,2";
+  std::vector<double> threads = {1, 2};
   int envs_per_thread = 8;
   int steps = 400;  // control steps per env
   int repeats = 3;
@@ -60,7 +60,7 @@ BenchRow Measure(const envs::EnvConfig& cfg, int threads, const BenchEnvArgs& a)
 void RunBenchEnv(const BenchEnvArgs& a) {
   envs::EnvConfig cfg = envs::LoadEnvConfig(a.env);
   std::vector<int> threads;
-  for (double t : ParseNumberList(a.threads, "--threads")) {
+  for (double t : a.threads) {
     if (t < 1 || t != static_cast<int>(t)) throw InputError("--threads: positive integers");
     threads.push_back(static_cast<int>(t));
   }
@@ -110,7 +110,8 @@ void SetupBenchEnv(CLI::App& app) {
   auto args = std::make_shared<BenchEnvArgs>();
   auto* cmd = app.add_subcommand("env", "Env stepping speed and the share of time in mj_step");
   cmd->add_option("--env", args->env, "Env config")->required();
-  cmd->add_option("--threads", args->threads, "Thread counts to compare, e.g. 1,2");
+  AddNumberList(cmd, "--threads", args->threads, "Thread counts to compare, e.g. 1,2")
+      ->capture_default_str();
   cmd->add_option("--envs-per-thread", args->envs_per_thread, "Environments per thread");
   cmd->add_option("--steps", args->steps, "Control steps per environment");
   cmd->add_option("--repeats", args->repeats, "Repetitions (the median is reported)");

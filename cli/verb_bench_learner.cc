@@ -19,7 +19,8 @@ namespace {
 struct Opts {
   int obs = 10, act = 3, batch = 256, shards = 1, threads = 1, samples = 8192, epochs = 10;
   int repeats = 7;
-  std::string hidden = "64,64", json;
+  std::vector<double> hidden = {64, 64};
+  std::string json;
 };
 
 void Run(const Opts& o) {
@@ -28,7 +29,7 @@ void Run(const Opts& o) {
   s.obs_dim = o.obs;
   s.act_dim = o.act;
   s.hidden.clear();
-  for (double h : sa::cli::ParseNumberList(o.hidden, "--hidden")) {
+  for (double h : o.hidden) {
     if (h < 1) throw sa::InputError("--hidden: sizes must be >= 1");
     s.hidden.push_back(static_cast<int>(h));
   }
@@ -87,7 +88,7 @@ void Run(const Opts& o) {
     return f;
   }();
   std::printf("learner: obs %d act %d hidden %s minibatch %d shards %d threads %d\n", o.obs, o.act,
-              o.hidden.c_str(), o.batch, o.shards, o.threads);
+              sa::cli::NumberListText(o.hidden).c_str(), o.batch, o.shards, o.threads);
   std::printf("  sample-epochs/s: median %.0f (min %.0f, max %.0f over %d runs of %d x %d)\n",
               median, sorted.front(), sorted.back(), o.repeats, o.epochs, N);
   std::printf("  ~%.1f GFLOP/s in the matrix products (%.0f flop per sample)\n",
@@ -96,7 +97,7 @@ void Run(const Opts& o) {
     sa::Json j = sa::Json::MakeObject();
     j["obs_dim"] = o.obs;
     j["act_dim"] = o.act;
-    j["hidden"] = o.hidden;
+    j["hidden"] = sa::cli::NumberListText(o.hidden);
     j["minibatch"] = o.batch;
     j["shards"] = o.shards;
     j["threads"] = o.threads;
@@ -112,7 +113,8 @@ void SetupBenchLearner(CLI::App& app) {
   auto* cmd = app.add_subcommand("learner", "PPO learner throughput (sample-epochs/s)");
   cmd->add_option("--obs", opts->obs, "observation size")->capture_default_str();
   cmd->add_option("--act", opts->act, "action size")->capture_default_str();
-  cmd->add_option("--hidden", opts->hidden, "hidden sizes, e.g. 64,64")->capture_default_str();
+  sa::cli::AddNumberList(cmd, "--hidden", opts->hidden, "hidden sizes, e.g. 64,64")
+      ->capture_default_str();
   cmd->add_option("--batch", opts->batch, "minibatch size")->capture_default_str();
   cmd->add_option("--shards", opts->shards, "gradient shards")->capture_default_str();
   cmd->add_option("--threads", opts->threads, "OpenMP threads over shards")->capture_default_str();

@@ -18,7 +18,7 @@ namespace {
 struct ExportArgs {
   std::string input;
   std::string out;
-  std::string random;
+  std::vector<double> random;  // OBS,HIDDEN...,ACT
   uint64_t seed = 1;
   int reference_count = 16;
   std::string command;
@@ -32,7 +32,7 @@ void RunExport(const ExportArgs& a) {
   policies::PolicyData data;
   if (!a.random.empty()) {
     if (!a.input.empty()) throw InputError("export: give a run/checkpoint or --random, not both");
-    std::vector<double> dims = cli::ParseNumberList(a.random, "--random");
+    const std::vector<double>& dims = a.random;
     if (dims.size() < 2) throw InputError("--random: need at least OBS,ACT (e.g. 10,64,64,3)");
     for (double d : dims)
       if (d < 1 || d > 4096 || d != static_cast<int>(d))
@@ -83,8 +83,9 @@ void SetupExport(CLI::App& app) {
   cmd->add_option("run_or_checkpoint", args->input,
                   "Run folder (uses checkpoints/best.ckpt, else last.ckpt) or checkpoint file");
   cmd->add_option("-o,--out", args->out, "Policy file to write, e.g. policies/pr_pr.h5")->required();
-  cmd->add_option("--random", args->random,
-                  "Instead of a checkpoint: random weights of sizes OBS,HIDDEN...,ACT (e.g. 10,64,64,3)");
+  sa::cli::AddNumberList(
+      cmd, "--random", args->random,
+      "Instead of a checkpoint: random weights of sizes OBS,HIDDEN...,ACT (e.g. 10,64,64,3)");
   cmd->add_option("--seed", args->seed, "Seed of --random weights");
   cmd->add_option("--reference-count", args->reference_count,
                   "Rows of the embedded reference set")->check(CLI::Range(1, 10000));

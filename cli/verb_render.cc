@@ -18,9 +18,9 @@ namespace {
 
 struct RenderArgs {
   std::string robot;
-  std::string q;
+  std::vector<double> q;
   std::string out;
-  std::string lookat;
+  std::vector<double> lookat;
   std::string lock;
   std::string unlock;
   int width = 640;
@@ -56,7 +56,7 @@ void RunRender(const RenderArgs& a) {
   auto robot = sa::robots::Robot::Load(a.robot, sa::robots::ParseOverrides(a.lock, a.unlock));
   Eigen::VectorXd q = robot->home();
   if (!a.q.empty())
-    q = sa::robots::QFromList(*robot, sa::cli::ParseNumberList(a.q, "--q"), "--q");
+    q = sa::robots::QFromList(*robot, a.q, "--q");
   if (!robot->WithinLimits(q)) throw sa::InputError("--q: outside the joint limits");
   sa::robots::MjDataPtr d = robot->MakeData();
   robot->SetQ(q, d.get());
@@ -66,7 +66,7 @@ void RunRender(const RenderArgs& a) {
   FrameRobot(robot->model(), d.get(), &cam.lookat, &size);
   cam.distance = a.distance > 0 ? a.distance : 1.6 * size;
   if (!a.lookat.empty()) {
-    std::vector<double> v = sa::cli::ParseNumberList(a.lookat, "--lookat");
+    const std::vector<double>& v = a.lookat;
     if (v.size() != 3) throw sa::InputError("--lookat: expected x,y,z");
     cam.lookat = {v[0], v[1], v[2]};
   }
@@ -85,14 +85,15 @@ void SetupRender(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Render a robot to a PNG (headless: xvfb-run -a)");
   cmd->add_option("--robot", a->robot, "Robot config, e.g. configs/robots/fetch.yaml")->required();
-  cmd->add_option("--q", a->q, "IK joint values q1,q2,... (default: home)");
+  sa::cli::AddNumberList(cmd, "--q", a->q, "IK joint values q1,q2,... (default: home)");
   cmd->add_option("--out", a->out, "Output PNG file")->required();
   cmd->add_option("--width", a->width, "Image width in pixels (default 640)");
   cmd->add_option("--height", a->height, "Image height in pixels (default 480)");
   cmd->add_option("--distance", a->distance, "Camera distance in m (default: frames the robot)");
   cmd->add_option("--azimuth", a->azimuth, "Camera azimuth in degrees (default 150)");
   cmd->add_option("--elevation", a->elevation, "Camera elevation in degrees (default -15)");
-  cmd->add_option("--lookat", a->lookat, "Camera target x,y,z (default: centre of the robot)");
+  sa::cli::AddNumberList(cmd, "--lookat", a->lookat,
+                         "Camera target x,y,z (default: centre of the robot)");
   cmd->add_option("--lock", a->lock, "Comma-separated IK joints to hold at home");
   cmd->add_option("--unlock", a->unlock, "Comma-separated config joints to add to the IK");
   cmd->callback([a] { RunRender(*a); });

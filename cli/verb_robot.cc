@@ -70,11 +70,10 @@ void RunInfo(const RobotArgs& a) {
   if (!a.json.empty()) sa::WriteJson(a.json, info);
 }
 
-void RunFk(const RobotArgs& a, const std::string& q_text) {
+void RunFk(const RobotArgs& a, const std::vector<double>& q_list) {
   auto robot = LoadRobot(a);
   Eigen::VectorXd q = robot->home();
-  if (!q_text.empty())
-    q = sa::robots::QFromList(*robot, sa::cli::ParseNumberList(q_text, "--q"), "--q");
+  if (!q_list.empty()) q = sa::robots::QFromList(*robot, q_list, "--q");
   auto d = robot->MakeData();
   const Pose tool_world = robot->ToolPose(q, d.get());
   const Pose tool_base = robot->WorldToBase(tool_world);
@@ -92,17 +91,17 @@ void RunFk(const RobotArgs& a, const std::string& q_text) {
 }
 
 struct IkArgs {
-  std::string pos;
-  std::string quat;
-  std::string seed;
+  std::vector<double> pos;
+  std::vector<double> quat;
+  std::vector<double> seed;
   std::string mode = "global";
   double dt_s = 0;
 };
 
 void RunIk(const RobotArgs& a, const IkArgs& k) {
   auto robot = LoadRobot(a);
-  std::vector<double> pos = sa::cli::ParseNumberList(k.pos, "--pos");
-  std::vector<double> quat = sa::cli::ParseNumberList(k.quat, "--quat");
+  const std::vector<double>& pos = k.pos;
+  const std::vector<double>& quat = k.quat;
   if (pos.size() != 3) throw sa::InputError("--pos: expected x,y,z");
   if (quat.size() != 4) throw sa::InputError("--quat: expected w,x,y,z");
   Pose target_base;
@@ -110,12 +109,13 @@ void RunIk(const RobotArgs& a, const IkArgs& k) {
   target_base.quat = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]);
   // Refused, not solved for: Inf/NaN, a quaternion far from unit norm, a bad time step.
   if (const std::string why = sa::robots::IkInputProblem(target_base, k.dt_s); !why.empty())
-    throw sa::InputError("robot ik --pos " + k.pos + " --quat " + k.quat + " --dt " +
+    throw sa::InputError("robot ik --pos " + sa::cli::NumberListText(pos) + " --quat " +
+                         sa::cli::NumberListText(quat) + " --dt " +
                          std::to_string(k.dt_s) + ": " + why);
   target_base.quat.normalize();
   Eigen::VectorXd seed = robot->home();
   if (!k.seed.empty())
-    seed = sa::robots::QFromList(*robot, sa::cli::ParseNumberList(k.seed, "--seed-q"), "--seed-q");
+    seed = sa::robots::QFromList(*robot, k.seed, "--seed-q");
   IkSolver solver(robot);
   IkResult r;
   if (k.mode == "track")
@@ -151,10 +151,10 @@ void SetupRobot(CLI::App& app) {
   info->callback([info_args] { RunInfo(*info_args); });
 
   auto fk_args = std::make_shared<RobotArgs>();
-  auto fk_q = std::make_shared<std::string>();
+  auto fk_q = std::make_shared<std::vector<double>>();
   auto* fk = robot->add_subcommand("fk", "Tool site pose (base frame) for joint values");
   AddRobotOptions(fk, fk_args.get());
-  fk->add_option("--q", *fk_q, "IK joint values q1,q2,... (default: home)");
+  sa::cli::AddNumberList(fk, "--q", *fk_q, "IK joint values q1,q2,... (default: home)");
   fk->callback([fk_args, fk_q] { RunFk(*fk_args, *fk_q); });
 
   auto ik_args = std::make_shared<RobotArgs>();
@@ -162,9 +162,9 @@ void SetupRobot(CLI::App& app) {
   auto* ik = robot->add_subcommand("ik", "Joint values for a tool pose (base frame); exit 1 if "
                                          "the IK does not converge");
   AddRobotOptions(ik, ik_args.get());
-  ik->add_option("--pos", ik_k->pos, "Target position x,y,z (m)")->required();
-  ik->add_option("--quat", ik_k->quat, "Target orientation w,x,y,z")->required();
-  ik->add_option("--seed-q", ik_k->seed, "Start configuration (default: home)");
+  sa::cli::AddNumberList(ik, "--pos", ik_k->pos, "Target position x,y,z (m)")->required();
+  sa::cli::AddNumberList(ik, "--quat", ik_k->quat, "Target orientation w,x,y,z")->required();
+  sa::cli::AddNumberList(ik, "--seed-q", ik_k->seed, "Start configuration (default: home)");
   ik->add_option("--mode", ik_k->mode, "global (restarts) or track (one attempt from the seed)")
       ->check(CLI::IsMember({"global", "track"}));
   ik->add_option("--dt", ik_k->dt_s,

@@ -171,14 +171,13 @@ sa::Json RulesJson() {
 // Options of `skills eval`: one measurement and the thresholds.
 struct EvalArgs {
   std::string skill, json;
-  std::string f_minus = "0,0,0", f_plus = "0,0,0", position = "0,0,0", goal = "0,0,0";
-  std::string feature = "0,0,0", goal_tolerance;
+  std::vector<double> f_minus = {0, 0, 0}, f_plus = {0, 0, 0}, position = {0, 0, 0};
+  std::vector<double> goal = {0, 0, 0}, feature = {0, 0, 0}, goal_tolerance;
   bool after_transition = false;
   Thresholds th;
 };
 
-std::array<double, kNumAxes> Triple(const std::string& text, const std::string& option) {
-  std::vector<double> v = sa::cli::ParseNumberList(text, option);
+std::array<double, kNumAxes> Triple(const std::vector<double>& v, const std::string& option) {
   if (v.size() != kNumAxes) throw sa::InputError(option + ": expected 3 numbers (s,t,u)");
   return {v[0], v[1], v[2]};
 }
@@ -218,16 +217,16 @@ void AddEval(CLI::App* cmd) {
       cmd->add_subcommand("eval", "Evaluate a skill's penalties and reward on one measurement");
   auto a = std::make_shared<EvalArgs>();
   ev->add_option("skill", a->skill, "Skill name or alias")->required();
-  ev->add_option("--f-minus", a->f_minus, "F-s,F-t,F-u in N");
-  ev->add_option("--f-plus", a->f_plus, "F+s,F+t,F+u in N");
-  ev->add_option("--pos", a->position, "S,T,U");
-  ev->add_option("--goal", a->goal, "goal-s,goal-t,goal-u");
-  ev->add_option("--feature", a->feature, "feature-s,feature-t,feature-u");
+  sa::cli::AddNumberList(ev, "--f-minus", a->f_minus, "F-s,F-t,F-u in N");
+  sa::cli::AddNumberList(ev, "--f-plus", a->f_plus, "F+s,F+t,F+u in N");
+  sa::cli::AddNumberList(ev, "--pos", a->position, "S,T,U");
+  sa::cli::AddNumberList(ev, "--goal", a->goal, "goal-s,goal-t,goal-u");
+  sa::cli::AddNumberList(ev, "--feature", a->feature, "feature-s,feature-t,feature-u");
   ev->add_flag("--after-transition", a->after_transition, "Set the AfterTransition flag");
   ev->add_option("--delta-zero", a->th.delta_zero_n, "delta-zero, N");
   ev->add_option("--delta-collision", a->th.delta_collision_n, "delta-collision, N");
   ev->add_option("--delta-gap", a->th.delta_gap, "delta-gap");
-  ev->add_option("--goal-tol", a->goal_tolerance, "goal tolerance s,t,u");
+  sa::cli::AddNumberList(ev, "--goal-tol", a->goal_tolerance, "goal tolerance s,t,u");
   ev->add_option("--json", a->json, "Write the evaluation as JSON to FILE (- for stdout)");
   ev->callback([a] { RunEval(*a); });
 }

@@ -12,3 +12,7 @@ endif()
 # Environment faults (read-only folder, full disk) and SIGINT/SIGTERM through the command line.
 sa_test(cli_reliability_test reliability_test.cc LIBS sa_ppo)
 add_dependencies(cli_reliability_test skillagent)
+
+# --json output read back (common/json.h Json::Parse) and the list options' bad-item message.
+sa_test(cli_json_test json_cli_test.cc LIBS sa_common)
+add_dependencies(cli_json_test skillagent)
