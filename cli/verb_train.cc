@@ -69,7 +69,7 @@ void Run(const Opts& o) {
   sa::ppo::RunResult r = sa::ppo::RunTraining(cfg, factory, ro);
   signal(SIGINT, SIG_DFL);
   signal(SIGTERM, SIG_DFL);
-  if (r.interrupted)
+  if (r.interrupted && dist.root())
     std::cerr << "interrupted at " << r.steps << " steps: saved " << ro.out_dir
               << "/checkpoints/last.ckpt; continue with --resume\n";
   if (!dist.root()) return;

@@ -2,7 +2,8 @@
 // a tiny RV-RV training under `mpirun --oversubscribe -np 2` (and 4) equals 1 rank x 2 threads
 // bit for bit; a run started on 2 ranks resumes on 1 (and the other way) to the unbroken run's
 // state; a sweep of 4 tiny jobs over 2 ranks gives the sequential table, and a second sweep reruns
-// nothing; a killed rank ends the job with a failure and leaves an intact checkpoint.
+// nothing; a killed rank ends the job with a failure and leaves an intact checkpoint; SIGTERM to
+// the ranks stops them after the same iteration (exit 0) and the run resumes bit-exactly.
 // Skipped with a message when the build has no MPI or mpirun is not on PATH.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -212,6 +213,40 @@ TEST(MpiTrain, KilledRankFailsTheJobAndKeepsTheCheckpoint) {
   EXPECT_NO_THROW(sa::ppo::CheckpointData::Read(ckpt));
   ASSERT_EQ(Sh(Train(cfg, out, 2, "--resume --total-steps 3072"), d + "/resume.log"), 0)
       << Slurp(d + "/resume.log");
+}
+
+TEST(MpiTrain, SigtermToTheRanksStopsThemTogetherAndResumes) {
+  REQUIRE_MPI();
+  const std::string d = Dir("sigterm");
+  const std::string cfg = TinyConfig(d, "long", 4 * 64 * 400);
+  const std::string out = d + "/run";
+  // Each rank writes its pid, then becomes skillagent (as a batch scheduler would signal them).
+  const std::string wrap = "sh -c 'echo $$ > " + d + "/rank$OMPI_COMM_WORLD_RANK.pid; exec \"$0\" \"$@\"' ";
+  const std::string cmd = Mpirun(2) + wrap + Train(cfg, out, 1) + " > " + d + "/term.log 2>&1";
+  pid_t pid = 0;
+  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+  ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!(fs::exists(out + "/checkpoints/last.ckpt") && fs::exists(d + "/rank0.pid") &&
+           fs::exists(d + "/rank1.pid")) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  for (const char* r : {"/rank0.pid", "/rank1.pid"})
+    ASSERT_EQ(::kill(std::atoi(Slurp(d + r).c_str()), SIGTERM), 0) << Slurp(d + "/term.log");
+  int st = 0;
+  ASSERT_EQ(::waitpid(pid, &st, 0), pid);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 0) << Slurp(d + "/term.log");
+  const std::string summary = Slurp(out + "/summary.json");
+  EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos) << summary;
+  // Resumed on one process to a fixed budget, it equals an unbroken run of that budget.
+  const sa::ppo::CheckpointData ck = sa::ppo::CheckpointData::Read(out + "/checkpoints/last.ckpt");
+  const int64_t budget = int64_t(ck.GetU64("state/steps")) + 512;
+  const std::string steps = "--total-steps " + std::to_string(budget);
+  ASSERT_EQ(Sh(Train(cfg, out, 2, "--resume " + steps), d + "/r.log"), 0) << Slurp(d + "/r.log");
+  ASSERT_EQ(Sh(Train(cfg, d + "/whole", 2, steps), d + "/w.log"), 0) << Slurp(d + "/w.log");
+  EXPECT_EQ(State(out), State(d + "/whole"));
 }
 
 std::string TinySweep(const std::string& d) {
