@@ -218,7 +218,7 @@ struct Args {
   std::string sweep, out, json;
   int threads = 2;
   ppo::SweepOverrides overrides;
-  std::string seeds;
+  std::vector<double> seeds;
 };
 
 void PrintColumns(const std::vector<std::vector<std::string>>& rows) {
@@ -311,7 +311,7 @@ void RunSweep(const Args& a) {
   ppo::Dist& dist = ppo::World();
   Args args = a;
   if (args.out.empty()) args.out = "runs/" + fs::path(a.sweep).stem().string();
-  for (double v : a.seeds.empty() ? std::vector<double>{} : ParseNumberList(a.seeds, "--seeds")) {
+  for (double v : a.seeds) {
     if (v < 0 || v != std::floor(v)) throw InputError("--seeds: '" + Fixed(v, 3) + "' is not a seed");
     args.overrides.seeds.push_back(static_cast<uint64_t>(v));
   }
@@ -384,7 +384,7 @@ void SetupSweep(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "threads per job (per rank)")->capture_default_str();
   cmd->add_option("--total-steps", a->overrides.total_steps,
                   "environment steps of every job (replaces the configs')");
-  cmd->add_option("--seeds", a->seeds, "seeds, e.g. 1,2 (replaces the file's)");
+  AddNumberList(cmd, "--seeds", a->seeds, "seeds, e.g. 1,2 (replaces the file's)");
   cmd->add_option("--episodes", a->overrides.episodes, "evaluation episodes (replaces the file's)");
   cmd->add_option("--json", a->json, "write the table as JSON to FILE ('-' for stdout)");
   cmd->callback([a] {
