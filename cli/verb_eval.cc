@@ -18,7 +18,7 @@ struct EvalArgs {
   std::string controller = "classical";
   std::string checkpoint, policy;
   int episodes = 500;
-  int64_t seed = 12345;
+  uint64_t seed = 12345;
   int threads = 2;
   double error_deg = -1;
   std::string json, report;
@@ -37,11 +37,11 @@ void RunEval(const EvalArgs& a) {
       MakeController(cfg, a.controller, a.checkpoint, a.policy);
   envs::EvalOptions opt;
   opt.episodes = a.episodes;
-  opt.seed = static_cast<uint64_t>(a.seed);
+  opt.seed = a.seed;
   opt.threads = a.threads;
-  std::fprintf(stderr, "eval: %s, %s, %d episodes, seed %lld, %d threads\n",
+  std::fprintf(stderr, "eval: %s, %s, %d episodes, seed %llu, %d threads\n",
                skills::Name(cfg.common.skill), ctrl->name().c_str(), a.episodes,
-               static_cast<long long>(a.seed), a.threads);
+               static_cast<unsigned long long>(a.seed), a.threads);
   envs::EvalResult res = envs::Evaluate(cfg, *ctrl, opt);
   PrintSummaryTable({res});
   if (!a.json.empty()) WriteJson(a.json, envs::SummaryJson(res));

@@ -118,7 +118,7 @@ Json SummaryJson(const EvalResult& r) {
   j["env"] = skills::Name(r.skill);
   j["controller"] = r.controller;
   j["episodes"] = s.episodes;
-  j["seed"] = static_cast<int64_t>(r.options.seed);
+  j["seed"] = r.options.seed;  // uint64, written exactly
   j["success_rate"] = s.success_rate;
   j["mean_abs_force_n"] = s.mean_abs_force_n;
   j["p95_peak_force_n"] = s.p95_peak_force_n;

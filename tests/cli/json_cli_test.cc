@@ -75,6 +75,20 @@ TEST_F(CliJson, ExportJsonReadsBackWithTheSeedExact) {
             "reference_count ");
 }
 
+TEST_F(CliJson, EvalJsonReadsBackWithTheSeedExact) {
+  // Above 2^63 too: the summary once cast the seed to int64 (a negative number in the file).
+  const uint64_t seed = 18446744073709551557ULL;
+  const std::string json = (dir_ / "eval.json").string();
+  const Result r = Cli("eval --env " + kSrc + "/configs/envs/pr_pr.yaml --controller open-loop " +
+                       "--episodes 1 --threads 1 --seed " + std::to_string(seed) + " --json " + json);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const sa::Json j = sa::ReadJsonFile(json);
+  EXPECT_EQ(j.at("seed").AsUint64(), seed);
+  EXPECT_EQ(j.at("episodes").AsInt64(), 1);
+  const double rate = j.at("success_rate").AsDouble();
+  EXPECT_TRUE(rate == 0.0 || rate == 1.0) << rate;
+}
+
 TEST_F(CliJson, RobotFkJsonReadsBackAsNumbers) {
   // The tool pose at home: the --json numbers read back equal the printed ones to their 5 decimals
   // and form a unit quaternion (they are written in full, not to 10 digits).
