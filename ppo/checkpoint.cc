@@ -241,9 +241,18 @@ CheckpointPolicy LoadCheckpointPolicy(const std::string& run_or_file) {
   const std::string path = ResolveCheckpointPath(run_or_file);
   CheckpointData d = CheckpointData::Read(path);
   CheckpointPolicy p;
+  // Dimensions from the file, positive and bounded before any size arithmetic (a wrapped
+  // negative int made the layer size overflow to 0 and pass the length check).
+  auto dim = [&path](const char* record, uint64_t v) {
+    constexpr uint64_t kMaxDim = uint64_t{1} << 16;
+    if (v < 1 || v > kMaxDim)
+      throw InputError(path + ": checkpoint record '" + record + "' is " + std::to_string(v) +
+                       ", not a dimension in [1, " + std::to_string(kMaxDim) + "]");
+    return static_cast<int>(v);
+  };
   p.skill = d.String("meta/skill");
-  p.obs_dim = static_cast<int>(d.GetU64("meta/obs_dim"));
-  p.act_dim = static_cast<int>(d.GetU64("meta/act_dim"));
+  p.obs_dim = dim("meta/obs_dim", d.GetU64("meta/obs_dim"));
+  p.act_dim = dim("meta/act_dim", d.GetU64("meta/act_dim"));
   p.obs_names = SplitLines(d.String("meta/obs_names"));
   p.act_names = SplitLines(d.String("meta/act_names"));
   p.train_config_yaml = d.String("meta/train_config");
@@ -257,7 +266,8 @@ CheckpointPolicy LoadCheckpointPolicy(const std::string& run_or_file) {
   // Actor layers lie first in the flat vector: W (out x in, column-major), b, per layer.
   size_t off = 0;
   int in = p.obs_dim;
-  std::vector<int> outs(hidden.begin(), hidden.end());
+  std::vector<int> outs;
+  for (uint64_t h : hidden) outs.push_back(dim("meta/hidden", h));
   outs.push_back(p.act_dim);
   p.actor.activation = policies::Activation::kTanh;
   for (int out : outs) {
