@@ -44,15 +44,15 @@ COMMON_PHYSICS = [
     ("friction [0.4, 0.8]", ["contact.friction=[0.4, 0.8]"]),
 ]
 SKILL_PHYSICS = {
-    # Not the channel's tilt beyond its range: the agent's frame is the demonstration's on a robot
-    # (executor/), so only the error between the two matters, and the error rows sweep that.
+    # Not the channel's (PR-PR) or surface's (PC1-PC1) tilt beyond its range: on a robot the agent's
+    # frame is the demonstration's (executor/), so only the error between the two matters, and the
+    # error rows sweep that.
     "pr_pr": [("clearance [1, 3] mm", ["randomisation.clearance_m=[0.001, 0.003]"])],
     "rv_rv": [("door radius [0.25, 0.4] m", ["randomisation.radius_m=[0.25, 0.4]"]),
               ("door radius [0.6, 0.9] m", ["randomisation.radius_m=[0.6, 0.9]"]),
               ("hinge damping [2, 8] N m s", ["randomisation.hinge_damping_nms=[2, 8]"]),
               ("hinge tilt [15, 25] deg", ["randomisation.hinge_tilt_deg=[15, 25]"])],
-    "pc1_pc1": [("surface tilt [10, 20] deg", ["randomisation.surface_tilt_deg=[10, 20]"]),
-                ("initial force [0, 1] N", ["randomisation.initial_force_n=[0, 1]"])],
+    "pc1_pc1": [("initial force [0, 1] N", ["randomisation.initial_force_n=[0, 1]"])],
 }
 
 

@@ -113,9 +113,12 @@ std::string TrainConfig::ToYaml() const {
     << "total_steps: " << total_steps << "\n"
     << "seed: " << seed << "\n";
   if (env_overrides && env_overrides.size() > 0) {
+    // In block style as a whole mapping: a parsed node keeps its block style, which a flow
+    // context would emit as malformed YAML.
     YAML::Emitter e;
-    e << YAML::Flow << env_overrides;
-    o << "env_overrides: " << e.c_str() << "\n";
+    e << YAML::BeginMap << YAML::Key << "env_overrides" << YAML::Value << env_overrides
+      << YAML::EndMap;
+    o << e.c_str() << "\n";
   }
   o << "ppo:\n"
     << "  n_steps: " << n_steps << "\n"

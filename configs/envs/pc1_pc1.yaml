@@ -24,6 +24,9 @@ observation:
   # The paper's observation plus the previous 2 (observation, action) pairs: the policy can then
   # integrate like the PI (memoryless: rmse 1.3x the PI's; 1 step: 1.1-1.3x; 2: 0.96-1.05x).
   history_steps: 2
+  # And the running sum of the normal force error the observation shows (the PI's integral):
+  # settled RMSE 0.67 -> 0.48 N, and 0.45 -> 0.985 success at 17 deg of error (docs/training.md).
+  error_integral: true
 randomisation:
   max_error_deg: 10
   surface_tilt_deg: [0, 10]
@@ -34,7 +37,9 @@ thresholds:
   safety_stop_n: 400
   target_force_n: 10      # f_c
   f_max: 15
-  reward_force_error: normal_floor   # f_desk of F-u - f_c (paper's text); "paper": of |df|
+  # |F-u - f_c| / f_step without the floor: errors under 1 N still cost, so a policy has a reason
+  # to settle (normal_floor, f_desk of F-u - f_c, left a +-1 N oscillation); "paper": of |df|
+  reward_force_error: normal
 action:
   dn_max_m: 0.003
 classical:

@@ -4,6 +4,14 @@ env: ../envs/pc1_pc1.yaml
 n_envs: 8
 total_steps: 600000
 seed: 1
+env_overrides:
+  # Beyond the evaluated ranges (issue 12): errors to 18 deg (1.8x the evaluated 10 deg), a hand
+  # coupling from 0.35x to 3x the 5 kN/m weld and contact stiffness 3-40 kN/m (robots differ).
+  randomisation:
+    max_error_deg: 18
+    hand_stiffness_scale: [0.35, 3.0]
+  contact:
+    stiffness_n_per_m: [3000, 40000]
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
   batch_size: 256         # minibatch

@@ -5,11 +5,14 @@ n_envs: 8
 total_steps: 900000     # 600k: seed 5 stops at 1.35x classical, still improving (docs/training.md)
 seed: 1
 env_overrides:
-  # Train on demonstration errors up to 16.5 deg, 10% beyond the evaluated 15 deg. Without it
-  # the seed-1 policy jams in one 14.8 deg episode of the quality bar (267 N peak, which alone
-  # adds ~0.1 N to the mean |f|: 1.10x classical); with it no failure (docs/training.md).
+  # Beyond the evaluated ranges (issue 12): errors to 28 deg (1.1x the 25.5 deg a user should
+  # expect: at 25.5 deg 0.20 -> 1.00 success), a hand coupling from half to twice the 5 kN/m weld,
+  # friction 0.1-0.6 (docs/training.md). (Before: 16.5 deg, to clear one edge episode.)
   randomisation:
-    max_error_deg: 16.5
+    max_error_deg: 28
+    hand_stiffness_scale: [0.5, 2.0]
+  contact:
+    friction: [0.1, 0.6]
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
   batch_size: 256         # minibatch
@@ -26,7 +29,7 @@ ppo:
   normalize_advantage: true
   grad_shards: 2          # fixed: results do not depend on --threads
 policy:
-  hidden: [128, 128]      # 64-64 with lambda 0.98: seed 2 1.12x (docs/training.md)
+  hidden: [64, 64]        # 128-128 no better on the wide ranges (0.96 N vs 0.95 N), 4x the Act time
   activation: tanh
   log_std_init: -2.0      # std 0.14 (SB3 default 0 explores too wildly here: 1.0 of a unit action)
 normalize:

@@ -30,5 +30,23 @@ TEST(Pretrained, PoliciesLoadAndSucceed) {
   }
 }
 
+// A skill agent a user can trust holds beyond its default range: at 1.5x the env config's
+// demonstration error (PR-PR, RV-RV 22.5 deg; PC1-PC1 15 deg) each committed policy still
+// succeeds in >= 0.9 of the episodes (issue 12).
+TEST(Pretrained, PoliciesHoldAtOneAndAHalfTimesTheirErrorRange) {
+  for (const char* name : {"pr_pr", "rv_rv", "pc1_pc1"}) {
+    const std::string root = SA_SOURCE_DIR;
+    auto ctrl = policies::LoadPolicyController(root + "/models/policies/" + name + ".h5");
+    EnvConfig cfg = LoadEnvConfig(root + "/configs/envs/" + name + ".yaml");
+    cfg.common.fixed_error_deg = 1.5 * cfg.common.max_error_deg;
+    EvalOptions o;
+    o.episodes = 40;
+    o.seed = 777;
+    o.threads = 2;
+    const EvalResult r = Evaluate(cfg, *ctrl, o);
+    EXPECT_GE(r.summary.success_rate, 0.9) << name << " at " << cfg.common.fixed_error_deg << " deg";
+  }
+}
+
 }  // namespace
 }  // namespace sa::envs
