@@ -9,7 +9,8 @@
 //   bytes 24-31 FNV-1a 64 checksum of the payload (uint64)
 //   payload     records, each: name length (uint32), name (bytes), type (uint8: 1 = float64
 //               array, 2 = uint64 array, 3 = byte string), count (uint64), data (count elements)
-// Files are written atomically (temporary file, fsync, rename), so a checkpoint is never partial.
+// Files are written with WriteFileAtomic (a unique temporary file, fsync, rename, fsync of the
+// folder), so a checkpoint is never partial, even after kill -9 or a power loss.
 #pragma once
 
 #include <Eigen/Core>
@@ -101,10 +102,12 @@ class CheckpointData {
   static CheckpointData Parse(const std::string& content, const std::string& file);
   /// Reads a regular file of at most kMaxCheckpointBytes (a FIFO or device is refused).
   static CheckpointData Read(const std::string& path);
-  /// Atomic write (temporary file, fsync, rename).
+  /// Atomic, durable write (WriteFileAtomic); JobFailed naming the path if it fails.
   void Write(const std::string& path) const;
 
   const std::string& file() const { return file_; }
+  /// Every record by name (e.g. for comparing two checkpoints record by record).
+  const std::map<std::string, CheckpointRecord>& records() const { return records_; }
 
  private:
   const CheckpointRecord& Get(const std::string& name, uint8_t type) const;

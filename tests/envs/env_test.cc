@@ -238,6 +238,7 @@ TEST(TerminalVariants, UnknownVariantIsAnInputError) {
 TEST(History, AppendsPreviousObservationsAndActionsNewestFirst) {
   EnvConfig plain = LoadEnvConfig(Config("pc1_pc1.yaml"));
   plain.common.history_steps = 0;
+  plain.common.error_integral = false;  // the paper's 10 values (err_sum: tests/envs/robustness)
   EnvConfig stacked = plain;
   stacked.common.history_steps = 2;
   auto a = MakeEnvs(plain, 1), b = MakeEnvs(stacked, 1);

@@ -106,6 +106,29 @@ TEST(SettledRmse, SkipsTheTransientOfEachWipe) {
   EXPECT_FALSE(std::isfinite(Evaluate(pr, *cl, o).summary.settled_rmse_n));
 }
 
+// PC1-PC1's error_integral: an 11th scene value err_sum, the running sum of the normal force error
+// the observation shows ((dfhat.n) (f_desk + 1/2) f_step, the PI's integral), zero at the start.
+TEST(ErrorIntegral, SumsTheObservedNormalErrorEveryStep) {
+  EnvConfig cfg = LoadEnvConfig(Config("pc1_pc1"));
+  cfg.common.history_steps = 0;
+  cfg.common.error_integral = true;
+  auto envs = MakeEnvs(cfg, 1);
+  ASSERT_EQ(envs[0]->spec().obs_dim, 11);
+  EXPECT_EQ(envs[0]->spec().obs_names[10], "err_sum");
+  std::vector<double> obs(11);
+  envs[0]->Reset(5, obs.data());
+  EXPECT_EQ(obs[10], 0.0);
+  double sum = 0;
+  for (double u : {0.5, -0.2, 1.0, 0.0}) {
+    envs[0]->Step(&u, obs.data());
+    const double along_n = obs[6] * obs[0] + obs[7] * obs[1] + obs[8] * obs[2];
+    if (obs[6] * obs[6] + obs[7] * obs[7] + obs[8] * obs[8] > 0.5)
+      sum += along_n * (obs[9] + 0.5) * cfg.common.f_step_n;
+    EXPECT_NEAR(obs[10], sum, 1e-12);
+  }
+  EXPECT_NE(sum, 0.0);  // the steps pressed off f_c
+}
+
 TEST(Failures, GroupedByTheirConditionWithoutValues) {
   EXPECT_EQ(FailureCondition("penalty: F-t > delta-collision (23.1 N > 20 N) at step 12"),
             "penalty: F-t > delta-collision");

@@ -169,7 +169,7 @@ TEST(TrainConfig, EnvOverridesAreKeptAndSaved) {
   const TrainConfig back = ParseTrainConfig(c.ToYaml(), "t.yaml");
   EXPECT_EQ(back.env_overrides["randomisation"]["max_error_deg"].as<double>(), 18);
   EXPECT_EQ(back.env_overrides["randomisation"]["hand_stiffness_scale"][1].as<double>(), 2);
-  EXPECT_FALSE(ParseTrainConfig("env: toy.yaml\n", "t.yaml").env_overrides);  // none
+  EXPECT_FALSE(ParseTrainConfig("env: toy.yaml\n", "t.yaml").env_overrides.IsMap());  // none
   try {
     ParseTrainConfig("env: toy.yaml\nenv_overrides:\n  hand: {k: {x: [a]}}\n", "t.yaml");
     FAIL() << "a non-numeric list is refused";
