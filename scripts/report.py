@@ -143,7 +143,7 @@ def failures_section(runs):
             fails = [{"condition": k, "count": v, "example": k} for k, v in fails.items()]
         for f in sorted(fails, key=lambda f: -f["count"]):
             rows.append(f"<tr><td>{html.escape(run['controller'])}</td>"
-                        f"<td>{html.escape(f['condition'])}</td><td>{f['count']}</td>"
+                        f"<td class=l>{html.escape(f['condition'])}</td><td>{f['count']}</td>"
                         f"<td class=l>{html.escape(f['example'])}</td></tr>")
     if not rows:
         return "<p>No episode failed.</p>"
@@ -179,7 +179,7 @@ def write_html(data, out_dir, stiffness):
     page = f"""<!doctype html><html><head><meta charset="utf-8"><title>{data['env']} report</title>
 <style>body{{font-family:sans-serif;margin:2em;max-width:80em}}table{{border-collapse:collapse;margin-bottom:1em}}
 td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}td.l{{text-align:left}}
-details{{margin:0.3em 0}}</style></head><body>
+details{{margin:0.3em 0}}img{{max-width:100%}}</style></head><body>
 <h1>{html.escape(data['env'])}: evaluation report</h1>
 <p>Env config: <code>{html.escape(data['config'])}</code>. Same episodes for every controller.</p>
 {summary_table(runs)}
