@@ -3,6 +3,7 @@
 // the Adam step, as SB3's PPO.train() does per minibatch. A benchmark, never a test.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <numeric>
@@ -19,6 +20,7 @@ namespace {
 struct Opts {
   int obs = 10, act = 3, batch = 256, shards = 1, threads = 1, samples = 8192, epochs = 10;
   int repeats = 7;
+  bool torch = true;  // run PyTorch's same update beside (when importable)
   std::vector<double> hidden = {64, 64};
   std::string json;
 };
@@ -93,6 +95,30 @@ void Run(const Opts& o) {
               median, sorted.front(), sorted.back(), o.repeats, o.epochs, N);
   std::printf("  ~%.1f GFLOP/s in the matrix products (%.0f flop per sample)\n",
               median * flops_per_sample / 1e9, flops_per_sample);
+  // PyTorch's same update side by side (scripts/learner_reference.py), only when Debian's
+  // python3-torch is importable: the ratio is measured in one run, on one machine state.
+  double torch_rate = -1;
+  std::string torch_status = "python3-torch is not importable by /usr/bin/python3: not run";
+  if (o.torch && std::system("/usr/bin/python3 -c 'import torch' >/dev/null 2>&1") == 0) {
+    const std::string cmd = "/usr/bin/python3 " + sa::SourceDir() +
+                            "/scripts/learner_reference.py --obs " + std::to_string(o.obs) +
+                            " --act " + std::to_string(o.act) + " --hidden " +
+                            sa::cli::NumberListText(o.hidden) + " --batch " +
+                            std::to_string(o.batch) + " --samples " + std::to_string(o.samples) +
+                            " --epochs " + std::to_string(o.epochs) + " --repeats 3";
+    torch_status = "the PyTorch script failed";
+    if (FILE* f = popen(cmd.c_str(), "r")) {
+      if (std::fscanf(f, "torch_sample_epochs_per_s %lf", &torch_rate) == 1) torch_status = "measured";
+      pclose(f);
+    }
+  } else if (!o.torch) {
+    torch_status = "not run (--no-torch)";
+  }
+  if (torch_rate > 0)
+    std::printf("  PyTorch's same update (float32 as SB3, 1 thread): %.0f sample-epochs/s; this learner is "
+                "%.1fx faster (side by side)\n", torch_rate, median / torch_rate);
+  else
+    std::printf("  PyTorch side by side: %s\n", torch_status.c_str());
   if (!o.json.empty()) {
     sa::Json j = sa::Json::MakeObject();
     j["obs_dim"] = o.obs;
@@ -104,6 +130,11 @@ void Run(const Opts& o) {
     j["sample_epochs_per_s_median"] = median;
     j["sample_epochs_per_s_runs"] = sa::Json(rates);
     j["gflops"] = median * flops_per_sample / 1e9;
+    sa::Json t = sa::Json::MakeObject();
+    t["status"] = torch_status;
+    t["sample_epochs_per_s"] = torch_rate > 0 ? sa::Json(torch_rate) : sa::Json();
+    t["speedup"] = torch_rate > 0 ? sa::Json(median / torch_rate) : sa::Json();
+    j["pytorch"] = t;
     sa::WriteJson(o.json, j);
   }
 }
@@ -122,6 +153,7 @@ void SetupBenchLearner(CLI::App& app) {
   cmd->add_option("--epochs", opts->epochs, "epochs per update")->capture_default_str();
   cmd->add_option("--repeats", opts->repeats, "timed updates (median reported)")
       ->capture_default_str();
+  cmd->add_flag("!--no-torch", opts->torch, "do not run PyTorch's same update side by side");
   cmd->add_option("--json", opts->json, "write results as JSON to FILE ('-' for stdout)");
   cmd->callback([opts] { Run(*opts); });
 }
