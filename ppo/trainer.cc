@@ -31,6 +31,7 @@ void PutRaw(std::string* out, const T* x, size_t n) {
 template <typename T>
 void GetRaw(const std::string& in, size_t* at, T* x, size_t n) {
   if (*at + sizeof(T) * n > in.size()) throw JobFailed("a rank's env state is short");
+  if (n == 0) return;  // x may be an empty vector's null data(): memcpy must not see it
   std::memcpy(x, in.data() + *at, sizeof(T) * n);
   *at += sizeof(T) * n;
 }

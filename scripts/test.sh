@@ -26,10 +26,16 @@ if (( sanitize )); then
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp}
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$supp/lsan.supp:print_suppressions=0}
   timeout=1800
+  # The MPI tests run in the plain suite only: under mpirun, Open MPI's uninstrumented runtime
+  # leaks allocations from plugins it has unloaded ("<unknown module>" frames), which LeakSanitizer
+  # cannot attribute to a library to suppress.
+  exclude=(-E '^Mpi')
+  echo "test.sh --sanitize: the MPI tests (^Mpi) are left to the plain suite" >&2
 else
+  exclude=()
   build=${BUILD_DIR:-build}
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
   timeout=300
 fi
 cmake --build "$build" -j "$(nproc)"
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout "$timeout" "$@"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout "$timeout" "${exclude[@]}" "$@"

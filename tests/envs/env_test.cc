@@ -294,6 +294,7 @@ TEST(History, OutOfRangeIsAnInputError) {
 TEST(Pc1Reward, PrintedForceErrorPenalisesHoldingTheTargetNormalForce) {
   EnvConfig normal = LoadEnvConfig(Config("pc1_pc1.yaml"));
   normal.common.history_steps = 0;
+  normal.common.error_integral = false;  // the paper's 10 observation values
   normal.pc1.reward_force_error = "normal_floor";
   EnvConfig paper = normal;
   paper.pc1.reward_force_error = "paper";
