@@ -40,6 +40,9 @@ COMMON_PHYSICS = [
     ("hand k x4 (20 kN/m)", ["randomisation.hand_stiffness_scale=4"]),
     ("contact k [3, 10] kN/m", ["contact.stiffness_n_per_m=[3000, 10000]"]),
     ("contact k [30, 100] kN/m", ["contact.stiffness_n_per_m=[30000, 100000]"]),
+]
+# Sliding friction: the drawer's rails and the wipe's board (RV-RV's grasp is a weld).
+FRICTION = [
     ("friction [0.05, 0.2]", ["contact.friction=[0.05, 0.2]"]),
     ("friction [0.4, 0.8]", ["contact.friction=[0.4, 0.8]"]),
 ]
@@ -47,12 +50,12 @@ SKILL_PHYSICS = {
     # Not the channel's (PR-PR) or surface's (PC1-PC1) tilt beyond its range: on a robot the agent's
     # frame is the demonstration's (executor/), so only the error between the two matters, and the
     # error rows sweep that.
-    "pr_pr": [("clearance [1, 3] mm", ["randomisation.clearance_m=[0.001, 0.003]"])],
+    "pr_pr": FRICTION + [("clearance [1, 3] mm", ["randomisation.clearance_m=[0.001, 0.003]"])],
     "rv_rv": [("door radius [0.25, 0.4] m", ["randomisation.radius_m=[0.25, 0.4]"]),
               ("door radius [0.6, 0.9] m", ["randomisation.radius_m=[0.6, 0.9]"]),
               ("hinge damping [2, 8] N m s", ["randomisation.hinge_damping_nms=[2, 8]"]),
               ("hinge tilt [15, 25] deg", ["randomisation.hinge_tilt_deg=[15, 25]"])],
-    "pc1_pc1": [("initial force [0, 1] N", ["randomisation.initial_force_n=[0, 1]"])],
+    "pc1_pc1": FRICTION + [("initial force [0, 1] N", ["randomisation.initial_force_n=[0, 1]"])],
 }
 
 
@@ -86,8 +89,7 @@ def main():
     rows = [("default randomisation", [])]
     rows += [(f"error {e:g} deg", ["--error-deg", str(e)]) for e in ERRORS[a.skill]]
     rows += [(label, [x for s in sets for x in ("--set", s)])
-             for label, sets in COMMON_PHYSICS + SKILL_PHYSICS[a.skill]
-             if not (a.skill == "rv_rv" and label.startswith("friction"))]  # RV-RV: a weld grasp
+             for label, sets in COMMON_PHYSICS + SKILL_PHYSICS[a.skill]]
     out = []
     print(f"{a.skill}: {' '.join(policy)} vs classical, {a.episodes} episodes (seed {a.seed}) each")
     head = (f"{'condition':28s} {'policy':>7s} {'classical':>9s} {'pol ' + key:>20s} "

@@ -5,6 +5,13 @@
 
 namespace sa::envs {
 
+namespace {
+/// 53 random bits -> [0, 1): identical on every platform (unlike std distributions).
+double UnitUniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+}
+}  // namespace
+
 ContactEnv::ContactEnv(const EnvConfig& cfg, const std::shared_ptr<const mjModel>& base)
     : cfg_(cfg), agent_cfg_(AgentConfigFrom(cfg)), model_(CopyModel(base.get())) {
   model_->opt.timestep = cfg_.common.timestep_s;
@@ -46,17 +53,13 @@ double ContactEnv::DrawHandStiffness(uint64_t seed) const {
   // Its own stream (seeded from the episode's), so that the scene's draws stay those of a
   // config without it: the episodes of the quality bar do not move when this range is added.
   std::mt19937_64 rng(seed ^ 0x68616e642d6b7a31ULL);
-  const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+  const double u = UnitUniform(rng);
   // Log-uniform: a factor 2 softer is as likely as a factor 2 stiffer.
   const double lo = std::log(scale.first), hi = std::log(scale.second);
   return c.weld_stiffness_n_per_m * std::exp(lo + (hi - lo) * u);
 }
 
-double ContactEnv::Uniform(double lo, double hi) {
-  // 53 random bits -> [0, 1): identical on every platform (unlike std distributions).
-  const double u = static_cast<double>(rng_() >> 11) * (1.0 / 9007199254740992.0);
-  return lo + (hi - lo) * u;
-}
+double ContactEnv::Uniform(double lo, double hi) { return lo + (hi - lo) * UnitUniform(rng_); }
 
 double ContactEnv::DrawErrorRad() {
   const double deg = cfg_.common.fixed_error_deg >= 0 ? cfg_.common.fixed_error_deg

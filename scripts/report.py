@@ -70,43 +70,41 @@ def direction_plot(data, out):
     plt.close(fig)
 
 
-def sweep_plot(data, out):
+def success_plot(data, runs, sweep_key, x_key, xlabel, title, out, log_x=False, mark=None):
+    """Success rate (50 episodes a point) against one swept quantity, a line per controller."""
     fig, ax = plt.subplots(figsize=(6.5, 3.6))
-    for run in data["runs"]:
-        x = [p["error_deg"] for p in run["sweep"]]
-        y = [p["success_rate"] for p in run["sweep"]]
+    for run in runs:
+        x = [p[x_key] for p in run[sweep_key]]
+        y = [p["success_rate"] for p in run[sweep_key]]
         ax.plot(x, y, "o-", color=color(run["controller"]), label=run["controller"])
-    ax.axvline(data["max_error_deg"], color="gray", ls=":", lw=0.8, label="max error of the evaluated range")
-    ax.set_xlabel("demonstration error angle [deg]")
+    if mark is not None:
+        ax.axvline(mark[0], color="gray", ls=":", lw=0.8, label=mark[1])
+    if log_x:
+        ax.set_xscale("log")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("success rate (50 episodes)")
     ax.set_ylim(-0.03, 1.03)
-    ax.set_title(f'{data["env"]}: success against the error angle')
+    ax.set_title(f'{data["env"]}: {title}')
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(out, dpi=90)
     plt.close(fig)
+
+
+def sweep_plot(data, out):
+    success_plot(data, data["runs"], "sweep", "error_deg", "demonstration error angle [deg]",
+                 "success against the error angle", out,
+                 mark=(data["max_error_deg"], "max error of the evaluated range"))
 
 
 def stiffness_plot(data, out):
     runs = [r for r in data["runs"] if r.get("stiffness_sweep")]
     if not runs:
         return False
-    fig, ax = plt.subplots(figsize=(6.5, 3.6))
-    for run in runs:
-        x = [p["hand_stiffness_n_per_m"] for p in run["stiffness_sweep"]]
-        y = [p["success_rate"] for p in run["stiffness_sweep"]]
-        ax.plot(x, y, "o-", color=color(run["controller"]), label=run["controller"])
-    ax.set_xscale("log")
-    ax.set_xlabel("hand-coupling stiffness [N/m] (log)")
-    ax.set_ylabel("success rate (50 episodes)")
-    ax.set_ylim(-0.03, 1.03)
-    ax.set_title(f'{data["env"]}: success against the hand-coupling stiffness')
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    success_plot(data, runs, "stiffness_sweep", "hand_stiffness_n_per_m",
+                 "hand-coupling stiffness [N/m] (log)", "success against the hand-coupling stiffness",
+                 out, log_x=True)
     return True
 
 
