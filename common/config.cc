@@ -26,6 +26,14 @@ std::string Where(const std::string& file, const YAML::Node& node) {
          std::to_string(node.Mark().column + 1);
 }
 
+std::string KeyName(const std::string& file, const YAML::Node& key, const std::string& path) {
+  if (!key.IsScalar())
+    throw InputError(Where(file, key) + ": a key" +
+                     (path.empty() ? std::string() : " under '" + path + "'") +
+                     " is a list or mapping; keys are plain names");
+  return key.Scalar();
+}
+
 namespace {
 const char* FileKind(mode_t mode) {
   if (S_ISDIR(mode)) return "a directory";
@@ -516,12 +524,7 @@ ConfigReader ConfigReader::ChildAt(const std::string& key, size_t i) {
 void ConfigReader::CheckUsed(const YAML::Node& node, const std::string& path) const {
   if (node.IsMap()) {
     for (const auto& kv : node) {
-      // A list or mapping used as a key ("? [a, b]: 1", "{a: 1}: 2") has no name to check.
-      if (!kv.first.IsScalar())
-        throw InputError(Where(file_, kv.first) + ": a key" +
-                         (path.empty() ? std::string() : " under '" + path + "'") +
-                         " is a list or mapping; keys are plain names");
-      std::string key = kv.first.as<std::string>();
+      const std::string key = KeyName(file_, kv.first, path);
       std::string p = path.empty() ? key : path + "." + key;
       if (!used_->count(p))
         throw InputError(Where(file_, kv.first) + ": unknown key '" + p + "'");

@@ -30,6 +30,10 @@ class JobFailed : public std::runtime_error {
 /// "file:line:col" of a node (1-based), or just "file" when the node has no position.
 std::string Where(const std::string& file, const YAML::Node& node);
 
+/// The name of a mapping key; throws InputError (naming file, line and the mapping's `path`) for a
+/// list or mapping used as a key ("? [a, b]: 1", "{a: 1}: 2"), which has no name.
+std::string KeyName(const std::string& file, const YAML::Node& key, const std::string& path);
+
 /// Reads one YAML mapping strictly. Every accessor records the key it read; Finish() rejects any
 /// key that no accessor asked for. Child() returns a reader for a nested mapping.
 class ConfigReader {

@@ -181,12 +181,13 @@ void ApplyVariantDefaults(EnvConfig& c) {
 }
 
 /// Merges `over` into `base` key by key (mappings recursively; anything else replaced).
-void Merge(YAML::Node base, const YAML::Node& over) {
+/// `source` names where `over` comes from, for the message on a key that is not a name.
+void Merge(YAML::Node base, const YAML::Node& over, const std::string& source) {
   for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = KeyName(source, kv.first, "");
     YAML::Node b = base[key];
     if (b && b.IsMap() && kv.second.IsMap())
-      Merge(b, kv.second);
+      Merge(b, kv.second, source);
     else
       base[key] = kv.second;
   }
@@ -220,7 +221,7 @@ EnvConfig LoadEnvConfig(const std::string& path, const std::string& termination,
   if (termination.empty() && overrides.empty()) return LoadEnvConfig(path);
   ConfigReader r = ConfigReader::FromFile(path);
   YAML::Node node = YAML::Clone(r.node());
-  if (!overrides.empty()) Merge(node, overrides.node);
+  if (!overrides.empty()) Merge(node, overrides.node, overrides.source);
   if (!termination.empty()) node["termination"] = termination;
   if (overrides.empty()) return ParseConfig(ConfigReader(node, path, ""));
   try {
@@ -254,7 +255,7 @@ void EnvOverrides::Set(const std::string& assignment, const std::string& option)
     parent[keys[i]] = leaf;
     leaf.reset(parent);
   }
-  Merge(node, leaf);
+  Merge(node, leaf, option);
   if (source.empty()) source = option;
 }
 

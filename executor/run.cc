@@ -856,9 +856,9 @@ RunResult RunTasks(const std::shared_ptr<const World>& world, const TaskModel& m
   res.trials.resize(std::max(0, opt.trials));
   double period = 0.05;
   for (const SkillAgent& a : agents.agents) period = a.control_period_s;
-  const int threads = std::max(1, std::min(opt.threads, opt.trials));
   const auto t0 = std::chrono::steady_clock::now();
 #ifdef SA_HAVE_OPENMP
+  const int threads = std::max(1, std::min(opt.threads, opt.trials));
 #pragma omp parallel num_threads(threads)
 #endif
   {

@@ -377,7 +377,7 @@ void ParseTask(ConfigReader& r, size_t i, Task& t, const Task* prev, SequenceSta
   std::vector<std::string> names;
   for (const Param& p : table.params) names.push_back(p.name);
   for (const auto& kv : r.node()) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = KeyName(r.file(), kv.first, r.path());
     if (key == "skill" || std::find(names.begin(), names.end(), key) != names.end()) continue;
     throw InputError(Where(r.file(), kv.first) + ": unknown key '" + r.path() + "." + key +
                      "': not a parameter of " + t.skill + " (its parameters: " + Join(names) +

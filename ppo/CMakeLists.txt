@@ -39,7 +39,7 @@ if(SA_PPO_NATIVE)
     # a*b+c into an FMA in scalar code but not always in Eigen's packet code, so results would
     # depend on where Eigen peels for alignment, i.e. on heap addresses (breaks bit-exact resume).
     set_source_files_properties(learner.cc PROPERTIES
-      COMPILE_OPTIONS "-march=native;-ffp-contract=off;-Wno-maybe-uninitialized"
+      COMPILE_OPTIONS "-march=native;-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>"
       COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16")
   endif()
 endif()

@@ -84,7 +84,7 @@ Sweep ReadSweep(const std::string& path, const std::string& out, const SweepOver
   std::vector<std::vector<Override>> grid = {{}};
   ConfigReader g = r.Child("grid");
   for (auto it = g.node().begin(); g.node().IsMap() && it != g.node().end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    const std::string key = KeyName(g.file(), it->first, g.path());
     g.Doubles(key, {});  // numbers only (marks the key read)
     std::vector<std::vector<Override>> next;
     for (const auto& combo : grid)
@@ -109,7 +109,7 @@ Sweep ReadSweep(const std::string& path, const std::string& out, const SweepOver
     ConfigReader ov = j.Child("overrides");
     std::vector<Override> fixed;
     for (auto it = ov.node().begin(); ov.node().IsMap() && it != ov.node().end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+      const std::string key = KeyName(ov.file(), it->first, ov.path());
       ov.Double(key, 0);  // numbers only (marks the key read)
       fixed.push_back({key, it->second.Scalar()});
     }

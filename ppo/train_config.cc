@@ -11,7 +11,7 @@ namespace {
 /// checks them); a leaf must be a number, a word or a list of numbers.
 void MarkEnvOverridesRead(ConfigReader& r) {
   for (const auto& kv : r.node()) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = KeyName(r.file(), kv.first, r.path());
     if (kv.second.IsMap()) {
       ConfigReader child = r.Child(key);
       MarkEnvOverridesRead(child);

@@ -80,7 +80,7 @@ class RobotLoader {
     if (!c.node().IsDefined() || c.node().IsNull()) return;
     if (!c.node().IsMap()) r_.Fail("posture", "expected a mapping joint name -> position");
     for (const auto& kv : c.node()) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = KeyName(c.file(), kv.first, c.path());
       const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
       if (j < 0) c.Fail(name, "no joint named '" + name + "' in " + robot_->mjcf_path_);
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)

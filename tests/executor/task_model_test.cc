@@ -225,6 +225,17 @@ TEST(TaskModel, UnknownParameterRefused) {
   EXPECT_HAS(e, "unknown key 'robot'");
 }
 
+// Found by fuzz_task_model (CI smoke): a list used as a task's key escaped as yaml-cpp's
+// TypedBadConversion instead of an InputError.
+TEST(TaskModel, ListOrMappingAsKeyRefused) {
+  std::string e = ErrorOf(kHead + kOpen + "    ? [a, b]\n    : 1\n");
+  EXPECT_HAS(e, "t.yaml:12");
+  EXPECT_HAS(e, "a key under 'tasks[1]' is a list or mapping; keys are plain names");
+  e = ErrorOf(kHead + "    {a: 1}: 2\n");
+  EXPECT_HAS(e, "t.yaml:8");
+  EXPECT_HAS(e, "is a list or mapping");
+}
+
 TEST(TaskModel, WrongTypesAndShapesRefused) {
   std::string e = ErrorOf(kHead + "  - skill: drawer-open\n    detach_direction: [-1, 0]\n");
   EXPECT_HAS(e, "t.yaml:9");

@@ -42,8 +42,12 @@ TEST(Schedule, LinearLearningRateFallsToZeroAtTheBudget) {
     const IterationStats b = constant.Iterate();
     EXPECT_DOUBLE_EQ(a.learning_rate, expected[i]) << "iteration " << i + 1;
     EXPECT_EQ(b.learning_rate, 3e-3);
-    if (i == 0) EXPECT_EQ(Params(linear), Params(constant)) << "same lr, same first update";
-    if (i == 1) EXPECT_NE(Params(linear), Params(constant)) << "the lower lr reached Adam";
+    if (i == 0) {
+      EXPECT_EQ(Params(linear), Params(constant)) << "same lr, same first update";
+    }
+    if (i == 1) {
+      EXPECT_NE(Params(linear), Params(constant)) << "the lower lr reached Adam";
+    }
   }
   EXPECT_EQ(linear.steps(), 2048);
 }
