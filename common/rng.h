@@ -21,6 +21,14 @@ constexpr uint64_t SplitMix64(uint64_t x) {
   return x ^ (x >> 31);
 }
 
+/// The next output of a SplitMix64 generator whose whole state is `s` (advanced by the gamma):
+/// the stream SplitMix64(s0), SplitMix64(s0 + gamma), ...
+inline uint64_t SplitMixNext(uint64_t& s) {
+  const uint64_t r = SplitMix64(s);
+  s += 0x9e3779b97f4a7c15ULL;
+  return r;
+}
+
 /// Seed of stream `k` (a trial, an environment, ...) of a run seeded with `seed`: independent of
 /// the order and the thread the streams are drawn in.
 constexpr uint64_t StreamSeed(uint64_t seed, uint64_t k) { return SplitMix64(SplitMix64(seed) ^ k); }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "common/rng.h"
 #include "policies/checksum.h"
 #include "policies/hdf5_util.h"
 #include "policies/policy_format.h"
@@ -22,13 +23,6 @@ namespace {
 using policies::PolicyData;
 using policies::h5::Handle;
 namespace format = policies::format;
-
-uint64_t SplitMix(uint64_t& s) {
-  uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 [[noreturn]] void Hdf5Fail(const std::string& what) {
   throw JobFailed("writing the policy file: " + what + " (" + policies::h5::LastError() + ")");
@@ -220,7 +214,7 @@ void AddReferenceSet(PolicyData& d, const ExportOptions& options) {
     for (int r = 0; r < n; ++r) {
       for (int i = 0; i < o; ++i) {
         const double sd = std::sqrt(std::max(0.0, d.obs_norm.var[i]) + d.obs_norm.eps);
-        const double u = r == 0 ? 0.0 : ((SplitMix(s) >> 11) * 0x1.0p-53) * 4.0 - 2.0;
+        const double u = r == 0 ? 0.0 : ((SplitMixNext(s) >> 11) * 0x1.0p-53) * 4.0 - 2.0;
         d.reference_obs[size_t(r) * o + i] = d.obs_norm.mean[i] + sd * u;
       }
     }

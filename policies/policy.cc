@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/config.h"
+#include "common/rng.h"
 #include "policies/checksum.h"
 #include "sa_version.h"
 
@@ -42,14 +43,8 @@ void CheckFinite(const std::string& where, const std::string& dataset,
 
 std::string LayerName(size_t i) { return "/actor/layer_" + std::to_string(i); }
 
-// splitmix64: a tiny, fully specified generator (reproducible on every platform).
-uint64_t SplitMix(uint64_t& s) {
-  uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-double Uniform(uint64_t& s) { return (SplitMix(s) >> 11) * 0x1.0p-53; }
+// SplitMix64 (common/rng.h): fully specified, so a random policy is the same on every platform.
+double Uniform(uint64_t& s) { return (SplitMixNext(s) >> 11) * 0x1.0p-53; }
 
 }  // namespace
 

@@ -14,10 +14,10 @@
 
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "common/rng.h"
 #include "policies/mlp.h"
 
 namespace sa::policies {
@@ -120,14 +120,10 @@ class Policy {
   /// Stochastic action with caller-provided standard normal noise (act_dim values).
   void ActWithNoise(const double* obs, const double* noise, PolicyWorkspace& ws,
                     double* action) const;
-  /// Stochastic action drawing noise from the caller's generator (any uniform random bit
-  /// generator, e.g. std::mt19937_64) through std::normal_distribution (whose algorithm is the
-  /// standard library's: use ActWithNoise for noise reproducible across platforms). No heap
-  /// allocation.
-  template <class Rng>
+  /// Stochastic action drawing its standard normal noise from the project's generator
+  /// (common/rng.h: the same draws on every platform). No heap allocation.
   void ActStochastic(const double* obs, PolicyWorkspace& ws, Rng& rng, double* action) const {
-    std::normal_distribution<double> n01(0.0, 1.0);
-    for (int k = 0; k < act_dim(); ++k) ws.noise_[k] = n01(rng);
+    for (int k = 0; k < act_dim(); ++k) ws.noise_[k] = rng.Normal();
     ActWithNoise(obs, ws.noise_.data(), ws, action);
   }
 

@@ -57,7 +57,7 @@ TEST(Policy, ActEqualsMlpForwardBitForBitOn10000Observations) {
 TEST(Policy, ActAllocatesNothing) {
   auto policy = Policy::FromData(RandomPolicyData(10, {64, 64}, 3, 1));
   PolicyWorkspace ws(*policy);
-  std::mt19937_64 rng(5);
+  sa::Rng rng(5);
   double obs[10] = {0.1, 0.2, -0.3, 0.4, 0.5, 0.6, -0.7, 0.8, 0.9, 1.0}, a[3], noise[3] = {1, -1, 0};
   policy->Act(obs, ws, a);  // warm-up (lazy kernel selection)
   const uint64_t before = testing::AllocationCount();
@@ -89,7 +89,7 @@ TEST(Policy, StochasticActions) {
   policy->ActWithNoise(obs, one, ws, a);
   for (int k = 0; k < 2; ++k) EXPECT_DOUBLE_EQ(a[k], mean[k] + std::exp(d.log_std[k]));
   // Same generator state, same actions; the sample moments match mean and exp(log_std).
-  std::mt19937_64 r1(9), r2(9);
+  sa::Rng r1(9), r2(9);
   double s[2] = {0, 0}, s2[2] = {0, 0};
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
