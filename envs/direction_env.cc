@@ -27,8 +27,9 @@ StepResult DirectionEnv::FinishStep(const Vec3& f, const Vec3& dir_true, bool go
                                     bool terminate_on_goal, double* obs) {
   const CommonConfig& cc = cfg_.common;
   StepResult r;
-  r.reward = -f.norm() - cfg_.direction.yield_cost_n * last_yield_action_;
   metrics_.final_dir_error_deg = AngleDeg(agent_.c, dir_true);
+  r.reward = -f.norm() - cfg_.direction.yield_cost_n * last_yield_action_ -
+             cfg_.direction.direction_cost_n_per_deg * metrics_.final_dir_error_deg;
   if (f.norm() > cc.safety_stop_n) {
     // The stop protects the simulation, it is not part of the task: it truncates the episode (the
     // trainer bootstraps from the value of the state it stopped in) rather than terminating it,

@@ -160,7 +160,12 @@ void Fields(F& f, EnvConfig& c) {
       f.Num("yield_max_m", c.direction.yield_max_m, 0, 0.05);
     }
   });
-  if (!pc1) f.Section("reward", [&] { f.Num("yield_cost_n", c.direction.yield_cost_n, 0, 1000); });
+  if (!pc1) {
+    f.Section("reward", [&] {
+      f.Num("yield_cost_n", c.direction.yield_cost_n, 0, 1000);
+      f.Num("direction_cost_n_per_deg", c.direction.direction_cost_n_per_deg, 0, 100);
+    });
+  }
   f.Section("classical", [&] {
     if (pc1) {
       f.Num("kp_m_per_n", c.classical.kp_m_per_n, 0, 0.01);

@@ -69,6 +69,12 @@ struct DirectionConfig {
   // the action corrects c); a free yield lets a policy track the constraint by yielding with c_t
   // left far off the true direction, which a robot's hand orientation then follows. 0: -|f| only.
   double yield_cost_n = 0;
+  // Reward also - direction_cost_n_per_deg * angle(c_t, true direction) in degrees. The skill's
+  // rules are judged in the frame built from c_t (F-t, F-u against delta-collision, F+s/F-s along
+  // s: section 3.7); with c_t off the true tangent those components mix, so the frame must be the
+  // constraint's for the rules to mean what they say. The true direction is the simulator's
+  // (a privileged reward term: the policy never observes it). 0: off.
+  double direction_cost_n_per_deg = 0;
 };
 
 struct PrPrConfig {

@@ -138,5 +138,35 @@ TEST(Failures, GroupedByTheirConditionWithoutValues) {
   EXPECT_EQ(FailureCondition("goal not reached"), "goal not reached");
 }
 
+// reward.direction_cost_n_per_deg: the same episode and actions with and without the cost differ
+// in reward by exactly the cost times the angle between c_t and the door's true tangent, and in
+// nothing else (the cost is a reward term, not physics).
+TEST(DirectionCost, ChargesTheEstimatesAngleToTheTrueDirection) {
+  for (const char* skill : {"rv_rv", "pr_pr"}) {
+    EnvConfig plain = LoadEnvConfig(Config(skill));
+    EnvConfig costly = WithOverride(skill, {"reward.direction_cost_n_per_deg=0.5"});
+    ASSERT_EQ(costly.direction.direction_cost_n_per_deg, 0.5);
+    auto a = MakeEnvs(plain, 1), b = MakeEnvs(costly, 1);
+    const int od = a[0]->spec().obs_dim, ad = a[0]->spec().act_dim;
+    std::vector<double> oa(od), ob(od), act(ad, 0.0);
+    a[0]->Reset(11, oa.data());
+    b[0]->Reset(11, ob.data());
+    double charged = 0;
+    for (int t = 0; t < 30; ++t) {
+      act[0] = 0.3 * std::sin(0.4 * t);  // turn the estimate about
+      act[1] = -0.2;
+      const StepResult ra = a[0]->Step(act.data(), oa.data());
+      const StepResult rb = b[0]->Step(act.data(), ob.data());
+      ASSERT_EQ(oa, ob) << skill << " step " << t;
+      const double angle = b[0]->Metrics().final_dir_error_deg;
+      ASSERT_GT(angle, 0.0);
+      EXPECT_NEAR(ra.reward - rb.reward, 0.5 * angle, 1e-9) << skill << " step " << t;
+      charged += ra.reward - rb.reward;
+      if (ra.terminated || ra.truncated) break;
+    }
+    EXPECT_GT(charged, 0.0) << skill;
+  }
+}
+
 }  // namespace
 }  // namespace sa::envs
