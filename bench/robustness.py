@@ -14,8 +14,10 @@ of the 0.5 N noise floor, if the classical figure is below it: at a perfect demo
 classical law touches nothing).
 A benchmark, not a test.
 
-  bench/robustness.py --skill pr_pr [--policy models/policies/pr_pr.h5 | --checkpoint RUN]
+  bench/robustness.py --skill pr_pr [--policy models/policies/pr_pr.h5 | --checkpoint RUN ...]
                       [--episodes 200] [--threads 2] [--build build] [--json OUT]
+--checkpoint and --policy repeat (e.g. the seeds 1-3 of bench/train_all.sh): the classical
+controller runs once per row, each policy beside it; the row meets the bar when all of them do.
 """
 import argparse
 import json
@@ -68,12 +70,28 @@ def evaluate(sa, env, who, extra, episodes, threads, seed):
         return json.loads(Path(f.name).read_text())
 
 
+def policy_args(a):
+    """One eval argument list per policy: each --checkpoint, each --policy, or the committed one."""
+    if a.checkpoint or a.policy:
+        return ([["--checkpoint", c] for c in a.checkpoint or []] +
+                [["--policy", p] for p in a.policy or []])
+    return [["--policy", str(ROOT / "models" / "policies" / f"{a.skill}.h5")]]
+
+
+def row_bar(p, c, key):
+    """'met', 'MISSED' or '- (classical < 0.95)' for one policy on one condition."""
+    if c["success_rate"] < 0.95:
+        return "- (classical < 0.95)"
+    ratio = p[key] / max(c[key], NOISE_FLOOR_N)
+    return "met" if p["success_rate"] >= 0.95 and ratio <= 1.5 else "MISSED"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--skill", required=True, choices=sorted(ERRORS))
     ap.add_argument("--env", help="env config (default configs/envs/SKILL.yaml)")
-    ap.add_argument("--policy")
-    ap.add_argument("--checkpoint")
+    ap.add_argument("--policy", action="append", help="policy file (repeat for several)")
+    ap.add_argument("--checkpoint", action="append", help="run folder or checkpoint (repeatable)")
     ap.add_argument("--episodes", type=int, default=200)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=12345)
@@ -82,8 +100,7 @@ def main():
     a = ap.parse_args()
     sa = str(Path(a.build) / "cli" / "skillagent")
     env = a.env or str(ROOT / "configs" / "envs" / f"{a.skill}.yaml")
-    policy = (["--checkpoint", a.checkpoint] if a.checkpoint else
-              ["--policy", a.policy or str(ROOT / "models" / "policies" / f"{a.skill}.h5")])
+    policies = policy_args(a)
     pc1 = a.skill == "pc1_pc1"
     key = "force_rmse_n" if pc1 else "mean_abs_force_n"
     rows = [("default randomisation", [])]
@@ -91,29 +108,36 @@ def main():
     rows += [(label, [x for s in sets for x in ("--set", s)])
              for label, sets in COMMON_PHYSICS + SKILL_PHYSICS[a.skill]]
     out = []
-    print(f"{a.skill}: {' '.join(policy)} vs classical, {a.episodes} episodes (seed {a.seed}) each")
-    head = (f"{'condition':28s} {'policy':>7s} {'classical':>9s} {'pol ' + key:>20s} "
-            f"{'cl ' + key:>19s} {'ratio':>6s}  bar")
-    if pc1:
-        head += "  settled pol/cl"
+    print(f"{a.skill}: {len(policies)} polic{'y' if len(policies) == 1 else 'ies'} vs classical, "
+          f"{a.episodes} episodes (seed {a.seed}) per row")
+    for i, p in enumerate(policies):
+        print(f"  p{i + 1}: {' '.join(p)}")
+    # Per policy: success, force figure, ratio to classical; then the classical figures; the row
+    # meets the bar when every policy meets it.
+    head = f"{'condition':28s}"
+    for i in range(len(policies)):
+        head += f" {'p%d succ' % (i + 1):>7s} {key.split('_')[-2] if pc1 else 'mean|f|':>7s} {'ratio':>5s}"
+    head += f" {'cl succ':>7s} {'cl':>7s}  bar"
+    head += "  settled pol/cl N" if pc1 else "  dir pol/cl deg"
     print(head)
     for label, extra in rows:
-        p = evaluate(sa, env, policy, extra, a.episodes, a.threads, a.seed)
         c = evaluate(sa, env, ["--controller", "classical"], extra, a.episodes, a.threads, a.seed)
-        ratio = p[key] / max(c[key], NOISE_FLOOR_N)
-        if c["success_rate"] < 0.95:
-            bar = "- (classical < 0.95)"
-        else:
-            bar = "met" if p["success_rate"] >= 0.95 and ratio <= 1.5 else "MISSED"
-        line = (f"{label:28s} {p['success_rate']:7.3f} {c['success_rate']:9.3f} {p[key]:20.3f} "
-                f"{c[key]:19.3f} {ratio:6.2f}  {bar}")
-        if pc1:
-            line += f"  {p.get('settled_rmse_n', float('nan')):.2f}/{c.get('settled_rmse_n', float('nan')):.2f}"
-        elif "final_dir_error_deg" in p:
-            line += f"  dir {p['final_dir_error_deg']:.1f}/{c['final_dir_error_deg']:.1f} deg"
+        ps = [evaluate(sa, env, p, extra, a.episodes, a.threads, a.seed) for p in policies]
+        bars = [row_bar(p, c, key) for p in ps]
+        bar = bars[0] if c["success_rate"] < 0.95 else (
+            "met" if all(b == "met" for b in bars) else f"MISSED ({bars.count('MISSED')}/{len(bars)})")
+        line = f"{label:28s}"
+        for p in ps:
+            line += (f" {p['success_rate']:7.3f} {p[key]:7.3f} "
+                     f"{p[key] / max(c[key], NOISE_FLOOR_N):5.2f}")
+        line += f" {c['success_rate']:7.3f} {c[key]:7.3f}  {bar}"
+        fig = "settled_rmse_n" if pc1 else "final_dir_error_deg"
+        if fig in c:
+            line += "  " + "/".join(f"{p.get(fig, float('nan')):.2f}" for p in ps)
+            line += f" / {c.get(fig, float('nan')):.2f}"
         print(line, flush=True)
-        out.append({"condition": label, "args": extra, "policy": p, "classical": c,
-                    "ratio": ratio, "bar": bar})
+        out.append({"condition": label, "args": extra, "policies": ps, "classical": c,
+                    "ratios": [p[key] / max(c[key], NOISE_FLOOR_N) for p in ps], "bar": bar})
     if a.json:
         Path(a.json).write_text(json.dumps(out, indent=1))
 

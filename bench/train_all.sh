@@ -8,6 +8,10 @@
 #   RANKS=2 bench/train_all.sh build 1      # 2 ranks x 1 thread
 #   SEEDS="1 2" EPISODES=100 replace the sweep's seeds and evaluation episodes.
 #   RETRAIN=0 keeps finished runs (a finished job is not rerun); by default they are retrained.
+# Then the robustness tables (issue 12, bench/robustness.py): each skill's trained seeds beside the
+# classical controller on the same episodes, over demonstration errors to 1.7x the default range
+# and physics beyond the trained ranges. ROBUST_EPISODES=N per row (default 100); ROBUSTNESS=0
+# skips them.
 set -euo pipefail
 # On a shared or oversubscribed machine, spinning OpenMP threads starve each other (PR-PR with
 # --threads 2: 454 steps/s spinning vs 3201 passive): sleep instead of spinning.
@@ -31,3 +35,16 @@ if [ -n "${EPISODES:-}" ]; then extra+=(--episodes "$EPISODES"); fi
 "${launch[@]}" "$build/cli/skillagent" sweep "$sweep" --out "$out" --threads "$threads" \
     --json "$out/table.json" "${extra[@]}"
 echo "train_all: $SECONDS s ($ranks rank(s) x $threads thread(s))"
+if [ "${ROBUSTNESS:-1}" = 1 ]; then
+  for pair in PR-PR:pr_pr RV-RV:rv_rv PC1-PC1:pc1_pc1; do
+    name=${pair%%:*}
+    skill=${pair##*:}
+    runs=()
+    for d in "$out/$name--s"*; do [ -d "$d" ] && runs+=(--checkpoint "$d"); done
+    [ ${#runs[@]} -gt 0 ] || continue
+    /usr/bin/python3 bench/robustness.py --skill "$skill" "${runs[@]}" --build "$build" \
+        --episodes "${ROBUST_EPISODES:-100}" --threads "$threads" \
+        --json "$out/robustness_$skill.json" | tee "$out/robustness_$skill.txt"
+  done
+  echo "train_all with robustness: $SECONDS s"
+fi
