@@ -160,6 +160,7 @@ void Fields(F& f, EnvConfig& c) {
       f.Num("yield_max_m", c.direction.yield_max_m, 0, 0.05);
     }
   });
+  if (pc1) f.Section("reward", [&] { f.Num("action_rate_cost", c.pc1.action_rate_cost, 0, 100); });
   if (!pc1) {
     f.Section("reward", [&] {
       f.Num("yield_cost_n", c.direction.yield_cost_n, 0, 1000);

@@ -104,6 +104,11 @@ struct Pc1Pc1Config {
   std::string reward_force_error = "normal_floor";
   Range surface_tilt_deg{0, 10};
   Range initial_force_n{1, 4};  // pre-state PC1: already in contact
+  // Reward also - action_rate_cost * |a_t - a_{t-1}| (the normal action, in [-1, 1]; a_0 is
+  // measured from 0): a smoothness regulariser, not one of the skill's rules. A +-2 N limit cycle
+  // at a stiff contact costs the force error little per step but breaks F-u = f_c all wipe long;
+  // the rate cost makes the cycle's swings cost. 0: off.
+  double action_rate_cost = 0;
 };
 
 /// The classical baselines' gains (tuned by `skillagent tune`, stored with the search result).

@@ -48,6 +48,7 @@ void Pc1Pc1Env::Reset(uint64_t episode_seed, double* obs) {
   settled_sq_err_ = 0;
   travel_ = 0;
   planned_travel_ = 0;
+  last_action_ = 0;
   for (int t = 0; t < cc.max_steps; ++t) planned_travel_ += skills::StepLength(agent_cfg_, t);
   skills::BeginEpisode(agent_cfg_, p_cmd, q_surface, demo, &agent_, obs);
 }
@@ -64,6 +65,7 @@ StepResult Pc1Pc1Env::Step(const double* action, double* obs) {
   const Pc1Pc1Config& pc = cfg_.pc1;
   Vec3 f;
   const skills::AgentMove move = DriveAgent(action, &f);
+  const double a = std::clamp(action[0], -1.0, 1.0);
   const Vec3& n_obs = agent_.n;
   const Vec3& d = agent_.d;
   const double f_normal_true = f.dot(n_true_);
@@ -93,12 +95,13 @@ StepResult Pc1Pc1Env::Step(const double* action, double* obs) {
     r.reward = -pc.f_max;
     r.terminated = true;
   } else {
-    r.reward = pc.f_max / 2.0 - f_desk;
+    r.reward = pc.f_max / 2.0 - f_desk - pc.action_rate_cost * std::fabs(a - last_action_);
     if (goal) {
       r.reward += pc.f_max / 2.0;
       r.terminated = true;
     }
   }
+  last_action_ = a;
   metrics_.episode_return += r.reward;
   if (!r.terminated && t_ >= cc.max_steps) r.truncated = true;  // cannot happen: goal at t_max
   if (r.terminated || r.truncated) {

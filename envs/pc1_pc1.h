@@ -33,6 +33,7 @@ class Pc1Pc1Env : public ContactEnv {
   Vec3 n_true_;  // the true normal; the observed one and the wipe direction: agent_.n, agent_.d
   double sum_sq_err_ = 0, settled_sq_err_ = 0;
   double travel_ = 0, planned_travel_ = 0;  // along d: position S and goal-s
+  double last_action_ = 0;                  // a_{t-1}, clipped (action_rate_cost)
 };
 
 }  // namespace sa::envs

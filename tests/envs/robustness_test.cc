@@ -168,5 +168,31 @@ TEST(DirectionCost, ChargesTheEstimatesAngleToTheTrueDirection) {
   }
 }
 
+// reward.action_rate_cost (PC1-PC1): with and without it the same episode differs in reward by
+// exactly the cost times |a_t - a_{t-1}| (clipped actions, a_{-1} = 0), and in nothing else.
+TEST(ActionRateCost, ChargesTheChangeOfTheNormalAction) {
+  EnvConfig plain = LoadEnvConfig(Config("pc1_pc1"));
+  EnvConfig costly = WithOverride("pc1_pc1", {"reward.action_rate_cost=2"});
+  ASSERT_EQ(costly.pc1.action_rate_cost, 2.0);
+  auto a = MakeEnvs(plain, 1), b = MakeEnvs(costly, 1);
+  const int od = a[0]->spec().obs_dim;
+  std::vector<double> oa(od), ob(od);
+  a[0]->Reset(3, oa.data());
+  b[0]->Reset(3, ob.data());
+  double prev = 0;
+  int charged = 0;
+  for (double u : {0.1, 0.1, -0.15, 1.5, -0.8, 0.05}) {
+    const StepResult ra = a[0]->Step(&u, oa.data());
+    const StepResult rb = b[0]->Step(&u, ob.data());
+    ASSERT_EQ(oa, ob);
+    const double clipped = std::clamp(u, -1.0, 1.0);
+    EXPECT_NEAR(ra.reward - rb.reward, 2.0 * std::fabs(clipped - prev), 1e-12) << "u " << u;
+    charged += ra.reward != rb.reward;
+    prev = clipped;
+    ASSERT_FALSE(ra.terminated || ra.truncated);
+  }
+  EXPECT_EQ(charged, 5);  // every step but the repeated 0.1
+}
+
 }  // namespace
 }  // namespace sa::envs
