@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
+#include "common/rng.h"
 #include "envs/baselines.h"
 #include "envs/evaluate.h"
 #include "envs/factory.h"
@@ -88,11 +88,11 @@ std::vector<double> RunVec(const std::string& cfg, int threads, int steps, VecEn
   const int n = vec.size(), od = vec.spec().obs_dim, ad = vec.spec().act_dim;
   std::vector<double> obs(n * od), act(n * ad), rew(n), fin(n * od), out;
   std::vector<uint8_t> term(n), trunc(n);
-  std::mt19937_64 rng(3);
+  sa::Rng rng(3);
   vec.Reset(11, obs.data());
   for (int t = 0; t < steps; ++t) {
     if (t == save_at && mid) *mid = vec.SaveState();
-    for (auto& a : act) a = std::uniform_real_distribution<double>(-1, 1)(rng);
+    for (auto& a : act) a = rng.Uniform(-1, 1);
     vec.Step(act.data(), obs.data(), rew.data(), term.data(), trunc.data(), fin.data());
     out.insert(out.end(), obs.begin(), obs.end());
     out.insert(out.end(), rew.begin(), rew.end());
@@ -121,11 +121,11 @@ TEST(VecEnv, RestoredStateContinuesExactly) {
     std::vector<double> obs(n * od), act(n * ad), rew(n), fin(n * od);
     std::vector<uint8_t> term(n), trunc(n);
     vec.RestoreState(mid, obs.data());
-    std::mt19937_64 rng(3);
-    for (int t = 0; t < 50 * n * ad; ++t) std::uniform_real_distribution<double>(-1, 1)(rng);
+    sa::Rng rng(3);
+    for (int t = 0; t < 50 * n * ad; ++t) rng.Uniform(-1, 1);  // the first 50 steps' draws
     const size_t row = n * od + n;
     for (int t = 50; t < 60; ++t) {
-      for (auto& a : act) a = std::uniform_real_distribution<double>(-1, 1)(rng);
+      for (auto& a : act) a = rng.Uniform(-1, 1);
       vec.Step(act.data(), obs.data(), rew.data(), term.data(), trunc.data(), fin.data());
       EXPECT_EQ(0, std::memcmp(obs.data(), full.data() + t * row, n * od * sizeof(double)))
           << name << " step " << t;

@@ -5,9 +5,9 @@
 
 #include <cmath>
 #include <iostream>
-#include <random>
 
 #include "common/config.h"
+#include "common/rng.h"
 #include "export/policy_writer.h"
 #include "policies/checksum.h"
 #include "policies/policy_format.h"
@@ -31,8 +31,8 @@ TEST(PolicyFileCorruption, EveryTruncationIsRejected) {
   const std::string good = ValidImage();
   std::vector<size_t> sizes = {0, 1, 7, 8, 18, 19, 100, 511, 512, 513, 520, 1024, 4096,
                                good.size() / 2, good.size() - 512, good.size() - 8, good.size() - 1};
-  std::mt19937_64 g(1);
-  for (int i = 0; i < 200; ++i) sizes.push_back(g() % good.size());
+  Rng g(1);
+  for (int i = 0; i < 200; ++i) sizes.push_back(g.Below(good.size()));
   for (size_t n : sizes) EXPECT_REJECTED(good.substr(0, n));
   EXPECT_REJECTED(good.substr(0, good.size() - 1), "truncated");
   EXPECT_REJECTED(good + std::string(3, '\0'), "trailing bytes");

@@ -6,11 +6,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <random>
 #include <thread>
 #include <vector>
 
 #include "common/config.h"
+#include "common/rng.h"
 #include "export/policy_writer.h"
 #include "tests/export/test_util.h"
 #ifdef SA_EXPORT_HAVE_PPO
@@ -28,10 +28,9 @@ using policies::Policy;
 using policies::PolicyData;
 
 std::vector<double> RandomObs(int n, int dim, uint64_t seed) {
-  std::mt19937_64 g(seed);
-  std::normal_distribution<double> n01;
+  Rng g(seed);
   std::vector<double> v(size_t(n) * dim);
-  for (double& x : v) x = 2 * n01(g);
+  for (double& x : v) x = 2 * g.Normal();
   return v;
 }
 

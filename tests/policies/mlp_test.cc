@@ -4,20 +4,20 @@
 
 #include <cmath>
 #include <cstring>
-#include <random>
+
+#include "common/rng.h"
 
 namespace sa::policies {
 namespace {
 
-Mlp RandomMlp(const std::vector<int>& dims, std::mt19937_64& g) {
-  std::normal_distribution<double> n01;
+Mlp RandomMlp(const std::vector<int>& dims, Rng& g) {
   Mlp m;
   for (size_t i = 0; i + 1 < dims.size(); ++i) {
     DenseLayer l;
     l.w.resize(dims[i + 1], dims[i]);
     l.b.resize(dims[i + 1]);
-    for (Eigen::Index k = 0; k < l.w.size(); ++k) l.w.data()[k] = n01(g) / std::sqrt(dims[i]);
-    for (Eigen::Index k = 0; k < l.b.size(); ++k) l.b[k] = 0.3 * n01(g);
+    for (Eigen::Index k = 0; k < l.w.size(); ++k) l.w.data()[k] = g.Normal() / std::sqrt(dims[i]);
+    for (Eigen::Index k = 0; k < l.b.size(); ++k) l.b[k] = 0.3 * g.Normal();
     m.layers.push_back(std::move(l));
   }
   return m;
@@ -45,12 +45,14 @@ double UlpError(double got, long double exact) {
 }
 
 TEST(Tanh, WithinThreeUlpAndSpecialValues) {
-  std::mt19937_64 g(7);
+  Rng g(7);
   double worst = 0;
   for (int i = 0; i < 300000; ++i) {
-    double x = i < 150000 ? std::uniform_real_distribution<double>(-25, 25)(g)
-                          : std::uniform_real_distribution<double>(-1, 1)(g) *
-                                std::pow(10.0, -std::uniform_real_distribution<double>(0, 12)(g));
+    double x = g.Uniform(-25, 25);
+    if (i >= 150000) {  // small magnitudes down to 1e-12; two statements fix the draws' order
+      const double sign_and_mantissa = g.Uniform(-1, 1);
+      x = sign_and_mantissa * std::pow(10.0, -g.Uniform(0, 12));
+    }
     worst = std::max(worst, UlpError(Tanh(x), tanhl(static_cast<long double>(x))));
     ASSERT_EQ(Tanh(-x), -Tanh(x)) << x;
   }
@@ -67,13 +69,12 @@ TEST(Tanh, WithinThreeUlpAndSpecialValues) {
 }
 
 TEST(Tanh, ActivateInPlaceIsElementwiseOnEveryPath) {
-  std::mt19937_64 g(3);
-  std::uniform_real_distribution<double> u(-6, 6);
+  Rng g(3);
   for (const std::string& path : internal::AvailableKernelPaths()) {
     ASSERT_TRUE(internal::SetKernelPath(path));
     for (int n = 0; n <= 37; ++n) {
       std::vector<double> x(n + 1);
-      for (double& v : x) v = u(g);
+      for (double& v : x) v = g.Uniform(-6, 6);
       std::vector<double> y = x;
       ActivateInPlace(Activation::kTanh, y.data() + 1, n);  // unaligned start
       EXPECT_EQ(y[0], x[0]);
@@ -84,8 +85,7 @@ TEST(Tanh, ActivateInPlaceIsElementwiseOnEveryPath) {
 }
 
 TEST(MlpForward, EveryKernelPathMatchesTheNaiveReferenceBitForBit) {
-  std::mt19937_64 g(11);
-  std::normal_distribution<double> n01;
+  Rng g(11);
   const std::vector<std::vector<int>> shapes = {
       {10, 64, 64, 3}, {1, 1}, {3, 5}, {17, 33, 9, 1}, {64, 64}, {10, 64, 64, 1}, {7, 40, 2}};
   const auto paths = internal::AvailableKernelPaths();
@@ -96,7 +96,7 @@ TEST(MlpForward, EveryKernelPathMatchesTheNaiveReferenceBitForBit) {
     ws.Resize(m);
     for (int trial = 0; trial < 200; ++trial) {
       std::vector<double> in(dims.front());
-      for (double& v : in) v = 2 * n01(g);
+      for (double& v : in) v = 2 * g.Normal();
       const std::vector<double> want = NaiveForward(m, in);
       for (const std::string& path : paths) {
         ASSERT_TRUE(internal::SetKernelPath(path));

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <random>
 #include <thread>
 
 #include "common/config.h"
+#include "common/rng.h"
 #include "tests/support/alloc_counter.h"
 
 namespace sa::policies {
@@ -39,12 +39,11 @@ TEST(Policy, ActEqualsMlpForwardBitForBitOn10000Observations) {
   PolicyWorkspace ws(*policy);
   MlpWorkspace mws;
   mws.Resize(d.actor);
-  std::mt19937_64 g(1);
-  std::normal_distribution<double> n01;
+  Rng g(1);
   int clipped = 0;
   for (int i = 0; i < 10000; ++i) {
     double obs[10], a[3], b[3];
-    for (double& v : obs) v = 3 * n01(g);
+    for (double& v : obs) v = 3 * g.Normal();
     if (i % 1000 == 0) obs[0] = 1e6;  // exercises the observation clip
     policy->Act(obs, ws, a);
     ManualAct(d, obs, mws, b);
@@ -117,10 +116,9 @@ TEST(Policy, ActionScalingAndBounds) {
   d.action_high = {0.3, 1};
   auto policy = Policy::FromData(d);
   PolicyWorkspace ws(*policy);
-  std::mt19937_64 g(2);
-  std::normal_distribution<double> n01;
+  Rng g(2);
   for (int i = 0; i < 100; ++i) {
-    double obs[3] = {n01(g), n01(g), n01(g)}, mu[2], a[2];
+    double obs[3] = {g.Normal(), g.Normal(), g.Normal()}, mu[2], a[2];
     policy->ActorOutput(obs, ws, mu);
     policy->Act(obs, ws, a);
     EXPECT_EQ(a[0], std::clamp(0.1 + 2.0 * mu[0], -0.3, 0.3));
@@ -145,9 +143,8 @@ TEST(Policy, NormalisationDisabledPassesObservationsThrough) {
 TEST(Policy, SharedByThreadsGivesTheSameActions) {
   auto policy = Policy::FromData(RandomPolicyData(10, {64, 64}, 3, 8));
   std::vector<double> obs(10 * 2000);
-  std::mt19937_64 g(3);
-  std::normal_distribution<double> n01;
-  for (double& v : obs) v = n01(g);
+  Rng g(3);
+  for (double& v : obs) v = g.Normal();
   auto run = [&](std::vector<double>& out) {
     PolicyWorkspace ws(*policy);
     out.resize(3 * 2000);

@@ -2,8 +2,7 @@
 // posture, velocity bounds, the Jacobian against mj_jacSite, and no allocation while solving.
 #include <gtest/gtest.h>
 
-#include <random>
-
+#include "common/rng.h"
 #include "robots/ik.h"
 #include "robots/robot.h"
 #include "tests/support/alloc_counter.h"
@@ -13,13 +12,13 @@ namespace {
 
 std::string Source(const std::string& rel) { return std::string(SA_SOURCE_DIR) + "/" + rel; }
 
-Eigen::VectorXd RandomQ(const Robot& robot, std::mt19937_64& rng) {
+Eigen::VectorXd RandomQ(const Robot& robot, Rng& rng) {
   Eigen::VectorXd q(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
     const IkJoint& j = robot.joints()[i];
     const double lo = std::isfinite(j.lower) ? j.lower : -M_PI;
     const double hi = std::isfinite(j.upper) ? j.upper : M_PI;
-    q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    q[i] = rng.Uniform(lo, hi);
   }
   return q;
 }
@@ -37,7 +36,7 @@ TEST_P(IkRoundTrip, RandomConfigurationsAreRecovered) {
   auto robot = Robot::Load(Source(c.config), RobotOverrides{c.lock, c.unlock});
   IkSolver solver(robot);
   auto d = robot->MakeData();
-  std::mt19937_64 rng(42);
+  Rng rng(42);
   int converged = 0;
   const int kSamples = 60;
   for (int s = 0; s < kSamples; ++s) {
@@ -125,8 +124,13 @@ TEST(Ik, TrackingFollowsSmallSteps) {
     auto robot = Robot::Load(Source(config));
     IkSolver solver(robot);
     auto d = robot->MakeData();
-    std::mt19937_64 rng(3);
-    std::normal_distribution<double> n01;
+    Rng rng(3);
+    // Three normals drawn in a fixed order (a constructor's arguments are evaluated in any order).
+    auto normal3 = [&rng] {
+      Eigen::Vector3d v;
+      for (int k = 0; k < 3; ++k) v[k] = rng.Normal();
+      return v;
+    };
     Eigen::VectorXd q = robot->home();
     Pose target = robot->ToolPose(q, d.get());
     IkResult r;
@@ -134,8 +138,8 @@ TEST(Ik, TrackingFollowsSmallSteps) {
     const int kSteps = 300;
     for (int s = 0; s < kSteps; ++s) {
       // Random step of 5 mm and 1 deg, biased back toward the start to stay in the workspace.
-      Eigen::Vector3d dir(n01(rng), n01(rng), n01(rng));
-      Eigen::Vector3d axis(n01(rng), n01(rng), n01(rng));
+      const Eigen::Vector3d dir = normal3();
+      const Eigen::Vector3d axis = normal3();
       target.pos += 0.005 * dir.normalized();
       target.quat = (Eigen::AngleAxisd(M_PI / 180, axis.normalized()) * target.quat).normalized();
       solver.Track(target, q, 0.0, &r);
@@ -170,7 +174,7 @@ TEST(Ik, JacobianMatchesMjJacSite) {
                              nextage ? RobotOverrides{{}, {"CHEST_JOINT0"}} : RobotOverrides{});
     IkSolver solver(robot);
     auto d = robot->MakeData();
-    std::mt19937_64 rng(5);
+    Rng rng(5);
     for (int s = 0; s < 10; ++s) {
       const Eigen::VectorXd q = RandomQ(*robot, rng);
       const Eigen::MatrixXd jac = solver.ToolJacobian(q);
@@ -199,12 +203,11 @@ TEST(Ik, PostureKeepsTheRedundantArmNearHome) {
   without.posture_gain = 0;
   with.posture_min_error_m = 0;  // let the posture act until convergence
   IkSolver a(robot, with), b(robot, without);
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> n01;
+  Rng rng(11);
   double sum_with = 0, sum_without = 0;
   for (int s = 0; s < 20; ++s) {
     Eigen::VectorXd seed = robot->home();
-    for (int i = 0; i < seed.size(); ++i) seed[i] += 0.2 * n01(rng);
+    for (int i = 0; i < seed.size(); ++i) seed[i] += 0.2 * rng.Normal();
     robot->Clamp(seed);
     IkResult ra = a.Solve(target, seed), rb = b.Solve(target, seed);
     ASSERT_EQ(ra.status, IkStatus::kConverged);
@@ -220,7 +223,7 @@ TEST(Ik, SolvingDoesNotAllocate) {
     auto robot = Robot::Load(Source(config));
     IkSolver solver(robot);
     auto d = robot->MakeData();
-    std::mt19937_64 rng(9);
+    Rng rng(9);
     std::vector<Pose> targets;
     std::vector<Eigen::VectorXd> seeds;
     for (int s = 0; s < 20; ++s) {

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include <random>
 
+#include "common/rng.h"
 #include "robots/robot.h"
 #include "tests/robots/robot_facts.h"
 
@@ -111,14 +111,14 @@ TEST(RobotFk, FetchNamedPosesMatchFacts) {
 TEST(RobotFk, FetchRandomPosesMatchIndependentChain) {
   auto robot = Robot::Load(Source("configs/robots/fetch.yaml"));
   auto d = robot->MakeData();
-  std::mt19937_64 rng(7);
+  Rng rng(7);
   for (int s = 0; s < 50; ++s) {
     std::vector<double> q(8);
     for (int i = 0; i < 8; ++i) {
       const auto& j = robot->joints()[i];
       const double lo = std::isfinite(j.lower) ? j.lower : -M_PI;
       const double hi = std::isfinite(j.upper) ? j.upper : M_PI;
-      q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+      q[i] = rng.Uniform(lo, hi);
     }
     Pose p = robot->WorldToBase(
         robot->ToolPose(Eigen::Map<const Eigen::VectorXd>(q.data(), 8), d.get()));

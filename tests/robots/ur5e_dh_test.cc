@@ -7,10 +7,10 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "common/rng.h"
 #include "robots/robot.h"
 
 namespace sa::robots {
@@ -98,12 +98,10 @@ std::vector<Eigen::VectorXd> TestVectors(const Robot& robot) {
   qs.push_back(q);
   q << -2.7, -2.2, -2.9, 4.0, 5.5, -6.0;
   qs.push_back(q);
-  std::mt19937_64 rng(7);
+  Rng rng(7);
   for (int k = 0; k < 20; ++k) {
-    for (int i = 0; i < 6; ++i) {
-      std::uniform_real_distribution<double> u(robot.joints()[i].lower, robot.joints()[i].upper);
-      q[i] = u(rng);
-    }
+    for (int i = 0; i < 6; ++i)
+      q[i] = rng.Uniform(robot.joints()[i].lower, robot.joints()[i].upper);
     qs.push_back(q);
   }
   return qs;

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
-#include <random>
 #include <string>
 
+#include "common/rng.h"
 #include "skills/taxonomy.h"
 #include "tests/support/alloc_counter.h"
 
@@ -224,8 +224,9 @@ bool Active(Phase p, bool after) {
 }
 
 TEST(Evaluate, MatchesReferenceSemanticsOnRandomMeasurements) {
-  std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> force(0, 30), pos(-0.01, 0.01);
+  sa::Rng rng(12345);
+  auto force = [&rng] { return rng.Uniform(0, 30); };
+  auto pos = [&rng] { return rng.Uniform(-0.01, 0.01); };
   const Thresholds th = Th();
   int rewards = 0, penalties = 0;
   for (const Skill& skill : Skills()) {
@@ -234,10 +235,10 @@ TEST(Evaluate, MatchesReferenceSemanticsOnRandomMeasurements) {
       Measurements m;
       for (int i = 0; i < kNumAxes; ++i) {
         // Forces often exactly at / around the thresholds, positions near the goals.
-        m.drag_minus_n[i] = trial % 3 == 0 ? force(rng) : force(rng) / 15;
-        m.drag_plus_n[i] = trial % 2 == 0 ? force(rng) : force(rng) / 30;
-        m.position[i] = pos(rng);
-        m.feature[i] = pos(rng) * 1.5;
+        m.drag_minus_n[i] = trial % 3 == 0 ? force() : force() / 15;
+        m.drag_plus_n[i] = trial % 2 == 0 ? force() : force() / 30;
+        m.position[i] = pos();
+        m.feature[i] = pos() * 1.5;
       }
       m.after_transition = trial % 2 == 1;
       bool penalty = false, reward = true, phased = false;
