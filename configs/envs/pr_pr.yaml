@@ -30,6 +30,12 @@ thresholds:
   delta_collision_n: 20
   safety_stop_n: 400
   goal_fraction: 0.9
+reward:
+  # - 1 N per degree between c_t and the true direction (a privileged term: the simulator's truth,
+  # never observed). The rules are judged in c_t's frame, so the frame must be the constraint's:
+  # RV-RV's estimate followed the door 37 deg off (it tracked by yielding), 1.7 deg with it, at
+  # 0.93x the classical force; PR-PR 2.1 -> 0.9 deg and 1.125x -> 1.04x (docs/training.md).
+  direction_cost_n_per_deg: 1.0
 action:
   mode: direction_and_yield   # or direction_only (the paper's exact action space)
   dc_max: 0.05

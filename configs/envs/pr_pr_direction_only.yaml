@@ -30,6 +30,10 @@ thresholds:
   delta_collision_n: 20
   safety_stop_n: 400
   goal_fraction: 0.9
+reward:
+  # - 1 N per degree between c_t and the true direction, as the full action's config (a
+  # privileged term, never observed): the frame the rules are judged in must be the constraint's.
+  direction_cost_n_per_deg: 1.0
 action:
   mode: direction_only        # the paper's exact action space: dc only
   dc_max: 0.05
