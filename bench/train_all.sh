@@ -40,7 +40,7 @@ if [ "${ROBUSTNESS:-1}" = 1 ]; then
     name=${pair%%:*}
     skill=${pair##*:}
     runs=()
-    for d in "$out/$name--s"*; do [ -d "$d" ] && runs+=(--checkpoint "$d"); done
+    for d in "$out/$name-default-s"*; do [ -d "$d" ] && runs+=(--checkpoint "$d"); done
     [ ${#runs[@]} -gt 0 ] || continue
     /usr/bin/python3 bench/robustness.py --skill "$skill" "${runs[@]}" --build "$build" \
         --episodes "${ROBUST_EPISODES:-100}" --threads "$threads" \
