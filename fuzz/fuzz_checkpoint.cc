@@ -1,13 +1,14 @@
 // The checkpoint loader (ppo/checkpoint.h): CheckpointData::Parse on the bytes as given (magic,
 // version, size, FNV-1a checksum), then, with the 32-byte header rewritten to match the payload
-// so mutations reach the record parser, the path of `eval --checkpoint` and `export`:
-// LoadCheckpointPolicy (from a file, as the CLI reads it), ToPolicyData and Policy::FromData.
+// (ppo::CheckpointHeader, the writer's own) so mutations reach the record parser, the path of
+// `eval --checkpoint` and `export`: LoadCheckpointPolicy (from a file, as the CLI reads it),
+// ToPolicyData and Policy::FromData.
 // Seeds: checkpoints of a tiny training run.
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 
 #include "fuzz/fuzz_util.h"
 #include "policies/policy.h"
@@ -15,24 +16,16 @@
 
 namespace {
 
-constexpr size_t kHeader = 32;  // magic 8, version 4, record count 4, payload size 8, FNV-1a 8
-
-uint64_t Fnv1a64(const char* data, size_t n) {
-  uint64_t h = 0xcbf29ce484222325ULL;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
+// The header ppo::CheckpointData::Serialize writes, for the payload behind the input's first
+// 32 bytes; the input's version and record count are kept, so mutations of those still count.
 std::string WithMatchingHeader(std::string s) {
+  constexpr size_t kHeader = sa::ppo::kCheckpointHeaderBytes;
   if (s.size() < kHeader) s.resize(kHeader, '\0');
-  std::memcpy(s.data(), "SAPPOCKP", 8);
-  const uint64_t size = s.size() - kHeader, sum = Fnv1a64(s.data() + kHeader, size);
-  std::memcpy(s.data() + 16, &size, 8);
-  std::memcpy(s.data() + 24, &sum, 8);
-  return s;
+  uint32_t version, count;
+  std::memcpy(&version, s.data() + 8, 4);
+  std::memcpy(&count, s.data() + 12, 4);
+  const std::string_view payload(s.data() + kHeader, s.size() - kHeader);
+  return sa::ppo::CheckpointHeader(payload, count, version).append(payload);
 }
 
 std::string TempPath() {
@@ -56,12 +49,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   sa::fuzz::RefuseOnlyAsInputError([&] {
     const sa::ppo::CheckpointPolicy cp = sa::ppo::LoadCheckpointPolicy(path);
-    auto policy = sa::policies::Policy::FromData(sa::ppo::ToPolicyData(cp, "fuzz"), "fuzz");
-    sa::policies::PolicyWorkspace ws(*policy);
-    std::vector<double> obs(policy->obs_dim(), 0.5), act(policy->act_dim());
-    policy->Act(obs.data(), ws, act.data());
-    for (double a : act)
-      if (!std::isfinite(a)) __builtin_trap();
+    sa::fuzz::ActsFinitely(
+        *sa::policies::Policy::FromData(sa::ppo::ToPolicyData(cp, "fuzz"), "fuzz"));
   });
   return 0;
 }

@@ -10,6 +10,7 @@
 
 namespace {
 
+// The header export::WritePolicyFile writes (format::MakeHeader over the CRC-32 of the bytes).
 std::string WithMatchingHeader(std::string image) {
   namespace f = sa::policies::format;
   if (image.size() < f::kUserBlockSize + 8) image.resize(f::kUserBlockSize + 8, '\0');
@@ -25,13 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string image = sa::fuzz::AsString(data, size);
   sa::fuzz::RefuseOnlyAsInputError([&] { sa::policies::Policy::LoadImage(image, "fuzz.h5"); });
   sa::fuzz::RefuseOnlyAsInputError([&] {
-    auto policy = sa::policies::Policy::LoadImage(WithMatchingHeader(image), "fuzz.h5");
-    // A loaded policy acts (workspace sized from the file) with finite output.
-    sa::policies::PolicyWorkspace ws(*policy);
-    std::vector<double> obs(policy->obs_dim(), 0.5), act(policy->act_dim());
-    policy->Act(obs.data(), ws, act.data());
-    for (double a : act)
-      if (!std::isfinite(a)) __builtin_trap();
+    sa::fuzz::ActsFinitely(*sa::policies::Policy::LoadImage(WithMatchingHeader(image), "fuzz.h5"));
   });
   return 0;
 }

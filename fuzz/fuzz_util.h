@@ -4,11 +4,14 @@
 // a hang (-timeout) or a process exit (e.g. MuJoCo's default error handler).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/config.h"
+#include "policies/policy.h"
 
 namespace sa::fuzz {
 
@@ -23,6 +26,16 @@ void RefuseOnlyAsInputError(F&& load) {
     load();
   } catch (const sa::InputError&) {
   }
+}
+
+/// A loaded policy acts (its workspace sized from the file) with finite output; a non-finite
+/// action is a finding (the policy and checkpoint targets).
+inline void ActsFinitely(const sa::policies::Policy& policy) {
+  sa::policies::PolicyWorkspace ws(policy);
+  std::vector<double> obs(policy.obs_dim(), 0.5), act(policy.act_dim());
+  policy.Act(obs.data(), ws, act.data());
+  for (double a : act)
+    if (!std::isfinite(a)) __builtin_trap();
 }
 
 /// A file name under the source tree (relative paths in configs resolve from it, as they do for

@@ -11,7 +11,7 @@ namespace sa::ppo {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'A', 'P', 'P', 'O', 'C', 'K', 'P'};
-constexpr size_t kHeader = 32;
+constexpr size_t kHeader = kCheckpointHeaderBytes;
 
 template <typename T>
 void Append(std::string& out, T v) {
@@ -45,6 +45,15 @@ uint64_t Fnv1a64(const char* data, size_t n) {
     h *= 0x100000001b3ULL;
   }
   return h;
+}
+
+std::string CheckpointHeader(std::string_view payload, uint32_t record_count, uint32_t version) {
+  std::string out(kMagic, 8);
+  Append<uint32_t>(out, version);
+  Append<uint32_t>(out, record_count);
+  Append<uint64_t>(out, payload.size());
+  Append<uint64_t>(out, Fnv1a64(payload.data(), payload.size()));
+  return out;
 }
 
 void ObsNormalization::Apply(const double* obs, double* out) const {
@@ -143,12 +152,7 @@ std::string CheckpointData::Serialize() const {
       payload += r.bytes;
     }
   }
-  std::string out(kMagic, 8);
-  Append<uint32_t>(out, kCheckpointVersion);
-  Append<uint32_t>(out, static_cast<uint32_t>(records_.size()));
-  Append<uint64_t>(out, payload.size());
-  Append<uint64_t>(out, Fnv1a64(payload.data(), payload.size()));
-  return out + payload;
+  return CheckpointHeader(payload, static_cast<uint32_t>(records_.size())) + payload;
 }
 
 CheckpointData CheckpointData::Parse(const std::string& s, const std::string& file) {

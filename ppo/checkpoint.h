@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "policies/mlp.h"
@@ -26,6 +27,8 @@
 namespace sa::ppo {
 
 inline constexpr uint32_t kCheckpointVersion = 1;
+/// Size of the header in front of the payload (magic, version, record count, size, checksum).
+inline constexpr size_t kCheckpointHeaderBytes = 32;
 /// Largest checkpoint file Read accepts (2 GiB: parameters and Adam state of [4096, 4096]
 /// networks are about 0.8 GiB).
 inline constexpr size_t kMaxCheckpointBytes = size_t{2} << 30;
@@ -117,5 +120,12 @@ class CheckpointData {
 
 /// FNV-1a 64-bit hash.
 uint64_t Fnv1a64(const char* data, size_t n);
+
+/// The kCheckpointHeaderBytes header of a checkpoint whose payload (the bytes after the header)
+/// is `payload` holding `record_count` records: magic, `version`, the count, the payload's size and
+/// its FNV-1a 64 checksum. CheckpointData::Serialize writes this header; header + payload passes
+/// Parse's magic, size and checksum checks (the records themselves are parsed after them).
+std::string CheckpointHeader(std::string_view payload, uint32_t record_count,
+                             uint32_t version = kCheckpointVersion);
 
 }  // namespace sa::ppo
