@@ -89,8 +89,10 @@ void Run(const Opts& o) {
       }
     return f;
   }();
-  std::printf("learner: obs %d act %d hidden %s minibatch %d shards %d threads %d\n", o.obs, o.act,
-              sa::cli::NumberListText(o.hidden).c_str(), o.batch, o.shards, o.threads);
+  std::printf("learner: obs %d act %d hidden %s minibatch %d shards %d threads %d, %s kernels "
+              "(the trainer's)\n", o.obs, o.act, sa::cli::NumberListText(o.hidden).c_str(),
+              o.batch, o.shards, o.threads,
+              learner.precision() == LearnerPrecision::kFloat32 ? "float32" : "float64");
   std::printf("  sample-epochs/s: median %.0f (min %.0f, max %.0f over %d runs of %d x %d)\n",
               median, sorted.front(), sorted.back(), o.repeats, o.epochs, N);
   std::printf("  ~%.1f GFLOP/s in the matrix products (%.0f flop per sample)\n",

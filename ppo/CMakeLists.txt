@@ -1,5 +1,5 @@
-# The PPO trainer (issue 3). The learner's GEMMs need AVX2/FMA or better to reach their
-# throughput goal; SA_PPO_NATIVE compiles this library for the build machine (-march=native).
+# The PPO trainer (issue 3). The learner's kernels need AVX2/FMA or better to reach their
+# throughput goal; SA_PPO_NATIVE compiles them for the build machine (-march=native).
 option(SA_PPO_NATIVE "Compile the PPO learner for the build machine's CPU (-march=native)" ON)
 
 set(sa_ppo_sources
@@ -35,9 +35,10 @@ if(SA_PPO_NATIVE)
   if(SA_HAS_MARCH_NATIVE)
     # EIGEN_MAX_ALIGN_BYTES=16 keeps Eigen's heap layout (and so its ABI) identical to the other
     # translation units compiled for baseline x86-64; otherwise a matrix allocated here with
-    # 64-byte alignment and freed elsewhere corrupts the heap. -ffp-contract=off: GCC would fuse
-    # a*b+c into an FMA in scalar code but not always in Eigen's packet code, so results would
-    # depend on where Eigen peels for alignment, i.e. on heap addresses (breaks bit-exact resume).
+    # 64-byte alignment and freed elsewhere corrupts the heap. -ffp-contract=off: the learner's
+    # kernels fuse a*b+c only where they say so (FMA intrinsics), never at the optimiser's choice,
+    # which could differ between a vectorised loop and its scalar remainder and so make results
+    # depend on sizes or heap addresses (breaks bit-exact resume).
     set_source_files_properties(learner.cc PROPERTIES
       COMPILE_OPTIONS "-march=native;-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>"
       COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16")

@@ -1,7 +1,8 @@
 // The PPO learner: the clipped surrogate loss and its hand-written gradient over a minibatch,
-// batched with Eigen GEMMs, sharded over a FIXED number of shards whose gradients are summed in
-// shard order, so the result is bit-identical whatever the thread count. Adam and global
-// gradient-norm clipping as torch.optim.Adam and torch.nn.utils.clip_grad_norm_.
+// batched with the learner's own register-blocked kernels (float32 by default, LearnerPrecision),
+// sharded over a FIXED number of shards whose gradients are summed in shard order, so the result
+// is bit-identical whatever the thread count. Adam and global gradient-norm clipping as
+// torch.optim.Adam and torch.nn.utils.clip_grad_norm_.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +47,15 @@ struct LossStats {
 /// derivative with respect to log r (torch's subgradient: full gradient at the boundary).
 double ClippedSurrogate(double advantage, double ratio, double clip, double* dloss_dlogratio);
 
+/// The arithmetic of the learner's matrix products, activations and deltas. kFloat32 (the
+/// trainer's, as SB3 / PyTorch train in float32): parameters, Adam and every sum over shards stay
+/// double; each minibatch converts the weights to float once, and the per-sample loss terms (log-
+/// probabilities, ratios, value errors, the log-std gradient) are computed in double from the
+/// float network outputs. kFloat64: the same kernels in double (the finite-difference tests).
+/// Either way every output element is one fixed chain of multiply-adds (bias, then inputs or
+/// samples in ascending order), so the bits depend neither on heap addresses, tiling nor threads.
+enum class LearnerPrecision { kFloat32, kFloat64 };
+
 class Learner {
  public:
   /// `max_batch`: largest minibatch; `shards`: fixed number of gradient shards (>= 1);
@@ -54,7 +64,7 @@ class Learner {
   /// shard order across ranks (Dist::SumItemsInOrder), so the gradient is the same bits for any
   /// ranks x threads. Allocates all workspaces here.
   Learner(const ParamLayout& layout, int max_batch, int shards, int threads,
-          Dist* dist = nullptr);
+          Dist* dist = nullptr, LearnerPrecision precision = LearnerPrecision::kFloat32);
   ~Learner();  // out of line: the workspaces are freed by the code that allocated them
   Learner(const Learner&) = delete;
   Learner& operator=(const Learner&) = delete;
@@ -64,36 +74,28 @@ class Learner {
   LossStats LossAndGradient(const double* params, const RolloutView& data, const int* idx, int n,
                             const LossConfig& cfg, double* grad);
 
-  /// Values of the critic for `n` normalised observations (column-major), batched.
+  /// Values of the critic for `n` normalised observations (column-major), batched, in the
+  /// learner's precision.
   void Values(const double* params, const double* obs, int n, double* values);
 
   const ParamLayout& layout() const { return layout_; }
-  int shards() const { return static_cast<int>(ws_.size()); }
+  int shards() const { return n_shards_; }
+  LearnerPrecision precision() const { return precision_; }
   /// Seconds spent exchanging shard gradients between ranks so far (0 on one process).
   double comm_seconds() const { return comm_s_; }
 
- private:
-  struct Shard {
-    Eigen::MatrixXd x, a;                       // obs_dim x m, act_dim x m
-    std::vector<Eigen::MatrixXd> ha, hc;        // per layer outputs (actor, critic)
-    Eigen::MatrixXd d0, d1;                     // backward deltas (max_width x m)
-    Eigen::VectorXd logp_old, adv, ret;         // m
-    Eigen::VectorXd inv_std;                    // act_dim
-    double* grad = nullptr;                     // layout.size, a column of grads_
-    double pg_sum = 0, v_sum = 0, kl_sum = 0, clip_count = 0;
-  };
-  void RunShard(Shard& s, const double* params, const RolloutView& data, const int* idx, int m,
-                double inv_batch, double adv_mean, double adv_inv_std, const LossConfig& cfg);
-  double Backward(const std::vector<ParamLayout::Layer>& layers,
-                  const std::vector<Eigen::MatrixXd>& h, Shard& s, int m, const double* params,
-                  double* grad);
+  /// The precision-specific workspaces and kernels (learner.cc).
+  struct Impl;
 
+ private:
   ParamLayout layout_;
   int max_batch_;
   static constexpr int kStats = 4;  // per-shard sums after the gradient: pg, value, kl, clip
   int threads_;
   Dist* dist_;
-  std::vector<Shard> ws_;
+  LearnerPrecision precision_;
+  int n_shards_ = 1;
+  Impl* impl_ = nullptr;  // owned
   // One column per shard: the gradient (layout.size) then pg, value, kl and clip sums, so that a
   // rank's block of shards is one contiguous piece for the exchange.
   Eigen::MatrixXd grads_;
@@ -102,7 +104,8 @@ class Learner {
 };
 
 /// Scales `grad` so that its L2 norm is at most `max_norm` (coefficient max/(norm + 1e-6), as
-/// clip_grad_norm_). Returns the norm before clipping.
+/// clip_grad_norm_). Returns the norm before clipping (the sum of squares taken in 8 interleaved
+/// partial sums, a fixed order).
 double ClipGradNorm(double* grad, int n, double max_norm);
 
 /// torch.optim.Adam (no weight decay, no amsgrad).

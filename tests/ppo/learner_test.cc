@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "ppo/gae.h"
@@ -58,7 +59,8 @@ TEST_P(GradientCheck, EveryParameterMatchesFiniteDifferences) {
   Data d = MakeData(L, p, 37, 11);
   LossConfig c;
   c.ent_coef = 0.01;
-  Learner learner(L, 37, shards, 1);
+  // The double instantiation of the kernels: finite differences cannot resolve float32 losses.
+  Learner learner(L, 37, shards, 1, nullptr, LearnerPrecision::kFloat64);
   Eigen::VectorXd g(L.size);
   learner.LossAndGradient(p.data(), d.view(), d.idx.data(), d.n, c, g.data());
   int checked = 0;
@@ -154,6 +156,47 @@ TEST(Adam, MatchesTorchFormula) {
   EXPECT_EQ(adam.t, 2);
 }
 
+// Adam steps four elements at a time: the same bits as the formula applied one at a time.
+TEST(Adam, VectorisedStepEqualsTheScalarFormulaBitForBit) {
+  const int n = 37;  // 9 vectors and a remainder of 1
+  Rng r(4);
+  Adam adam;
+  adam.Init(n);
+  std::vector<double> p(n), q(n), m(n, 0.0), v(n, 0.0), g(n);
+  for (int i = 0; i < n; ++i) p[i] = q[i] = r.Normal();
+  for (int t = 1; t <= 3; ++t) {
+    for (double& x : g) x = r.Normal() * (t == 2 ? 1e-3 : 1.0);
+    adam.Step(3e-4, g.data(), p.data());
+    const double bc1 = 1.0 - std::pow(0.9, double(t)), bc2 = 1.0 - std::pow(0.999, double(t));
+    for (int i = 0; i < n; ++i) {
+      m[i] = 0.9 * m[i] + (1.0 - 0.9) * g[i];
+      v[i] = 0.999 * v[i] + (1.0 - 0.999) * g[i] * g[i];
+      q[i] -= (3e-4 / bc1) * m[i] / (std::sqrt(v[i]) / std::sqrt(bc2) + 1e-5);
+    }
+  }
+  EXPECT_EQ(std::memcmp(p.data(), q.data(), sizeof(double) * n), 0);
+  EXPECT_EQ(std::memcmp(adam.m.data(), m.data(), sizeof(double) * n), 0);
+  EXPECT_EQ(std::memcmp(adam.v.data(), v.data(), sizeof(double) * n), 0);
+}
+
+TEST(ClipGradNorm, NormOfALongVector) {
+  for (int n : {1, 7, 8, 9, 1001}) {
+    Rng r(n);
+    std::vector<double> g(n);
+    long double sq = 0;
+    for (double& x : g) {
+      x = r.Normal();
+      sq += static_cast<long double>(x) * x;
+    }
+    const double want = std::sqrt(static_cast<double>(sq));
+    const double norm = ClipGradNorm(g.data(), n, 0.5);
+    EXPECT_NEAR(norm, want, 1e-14 * want) << n;
+    double after = 0;
+    for (double x : g) after += x * x;
+    EXPECT_NEAR(std::sqrt(after), std::min(want, 0.5 * want / (want + 1e-6)), 1e-12) << n;
+  }
+}
+
 TEST(ClipGradNorm, ScalesToMaxNorm) {
   double g[3] = {3, 4, 0};
   EXPECT_DOUBLE_EQ(ClipGradNorm(g, 3, 0.5), 5.0);
@@ -201,6 +244,93 @@ TEST(Init, OrthogonalWithGains) {
   EXPECT_NEAR(vhead.norm(), 1.0, 1e-12);
   EXPECT_EQ(p[L.log_std], 0.0);
   EXPECT_EQ(L.size, (10 * 64 + 64 + 64 * 64 + 64 + 64 * 3 + 3) + 3 + (10 * 64 + 64 + 64 * 64 + 64 + 64 + 1));
+}
+
+TEST(Learner, TrainsInFloat32ByDefault) {
+  NetShape s{4, 2, {8}};
+  EXPECT_EQ(Learner(ParamLayout(s), 16, 2, 1).precision(), LearnerPrecision::kFloat32);
+}
+
+// The float32 path against the float64 one (itself checked against finite differences above):
+// same loss statistics to float precision, and every gradient component close, on the trainer's
+// network shape with large enough weights that the tanh layers leave their linear range.
+TEST(Learner, Float32GradientMatchesFloat64) {
+  for (int shards : {1, 2, 5}) {
+    NetShape s{10, 3, {64, 64}};
+    ParamLayout L(s);
+    Rng r(8);
+    Eigen::VectorXd p(L.size);
+    InitParams(L, -0.5, r, p.data());
+    for (int i = 0; i < L.size; ++i) p[i] += 0.05 * r.Normal();
+    Data d = MakeData(L, p, 256, 21);
+    LossConfig c;
+    c.ent_coef = 0.01;
+    Learner f32(L, 256, shards, 1), f64(L, 256, shards, 1, nullptr, LearnerPrecision::kFloat64);
+    Eigen::VectorXd g32(L.size), g64(L.size);
+    const LossStats a = f32.LossAndGradient(p.data(), d.view(), d.idx.data(), 256, c, g32.data());
+    const LossStats b = f64.LossAndGradient(p.data(), d.view(), d.idx.data(), 256, c, g64.data());
+    EXPECT_NEAR(a.loss, b.loss, 1e-5 * (1 + std::fabs(b.loss)));
+    EXPECT_NEAR(a.pg_loss, b.pg_loss, 1e-5);
+    EXPECT_NEAR(a.value_loss, b.value_loss, 1e-5 * (1 + b.value_loss));
+    EXPECT_NEAR(a.approx_kl, b.approx_kl, 1e-6);
+    EXPECT_NEAR(a.clip_fraction, b.clip_fraction, 2.0 / 256);  // a ratio may sit on the boundary
+    const double scale = g64.lpNorm<Eigen::Infinity>();
+    ASSERT_GT(scale, 1e-3);
+    double worst = 0;
+    for (int i = 0; i < L.size; ++i) {
+      const double err = std::fabs(g32[i] - g64[i]);
+      worst = std::max(worst, err / scale);
+      EXPECT_LT(err, 2e-5 * scale + 1e-4 * std::fabs(g64[i])) << "shards " << shards << " param " << i;
+    }
+    EXPECT_LT((g32 - g64).norm(), 1e-4 * g64.norm());
+    std::printf("shards %d: float32 vs float64 gradient, worst |diff| / max|g| = %.2e\n", shards,
+                worst);
+  }
+}
+
+TEST(Learner, Float32ValuesMatchFloat64) {
+  NetShape s{7, 2, {64, 64}};
+  ParamLayout L(s);
+  Rng r(12);
+  Eigen::VectorXd p(L.size);
+  InitParams(L, 0.0, r, p.data());
+  for (int i = 0; i < L.size; ++i) p[i] += 0.1 * r.Normal();
+  const int n = 300;  // more than one workspace of 128
+  std::vector<double> obs(n * 7), v32(n), v64(n);
+  for (double& o : obs) o = 2 * r.Normal();
+  Learner f32(L, 256, 2, 1), f64(L, 256, 2, 1, nullptr, LearnerPrecision::kFloat64);
+  f32.Values(p.data(), obs.data(), n, v32.data());
+  f64.Values(p.data(), obs.data(), n, v64.data());
+  for (int j = 0; j < n; ++j) EXPECT_NEAR(v32[j], v64[j], 1e-5 * (1 + std::fabs(v64[j]))) << j;
+}
+
+// The bits depend on the sizes only: not on where the learner's workspaces or the rollout data
+// sit in memory (a copy of the data at an odd offset, a second learner), nor on earlier calls.
+TEST(Learner, Float32BitsDoNotDependOnAddresses) {
+  NetShape s{10, 3, {64, 64}};
+  ParamLayout L(s);
+  Rng r(5);
+  Eigen::VectorXd p(L.size);
+  InitParams(L, 0.0, r, p.data());
+  Data d = MakeData(L, p, 200, 6);
+  Data shifted = d;
+  std::vector<double> obs_buf(d.obs.size() + 3);
+  std::copy(d.obs.begin(), d.obs.end(), obs_buf.begin() + 1);  // 8-byte, not 32-byte, aligned
+  RolloutView v2 = shifted.view();
+  v2.obs = obs_buf.data() + 1;
+  LossConfig c;
+  auto pad = std::make_unique<char[]>(4096 + 24);  // moves the second learner's heap blocks
+  Learner a(L, 256, 2, 1);
+  auto b = std::make_unique<Learner>(L, 256, 2, 1);
+  Eigen::VectorXd ga(L.size), gb(L.size), gc(L.size);
+  a.LossAndGradient(p.data(), d.view(), d.idx.data(), 200, c, ga.data());
+  b->LossAndGradient(p.data(), v2, d.idx.data(), 200, c, gb.data());
+  Eigen::VectorXd q = p;
+  q *= 1.5;  // another call in between
+  a.LossAndGradient(q.data(), d.view(), d.idx.data(), 200, c, gc.data());
+  a.LossAndGradient(p.data(), d.view(), d.idx.data(), 200, c, gc.data());
+  EXPECT_EQ(std::memcmp(ga.data(), gb.data(), sizeof(double) * L.size), 0);
+  EXPECT_EQ(std::memcmp(ga.data(), gc.data(), sizeof(double) * L.size), 0);
 }
 
 TEST(Learner, BitIdenticalWithOneOrTwoThreads) {
