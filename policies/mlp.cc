@@ -101,6 +101,66 @@ SA_INLINE void TanhArray(double* x, int n) {
   }
 }
 
+// The outputs left after Dense's blocks (fewer than kAcc vectors, e.g. the 6 action means): NF
+// whole vectors and at most one partial vector, whose spare lanes read the next column's values
+// (or zeros at the end of W) and are discarded. All in one pass over k, so that their
+// accumulation chains (in terms long each) overlap instead of running one after the other; every
+// lane follows the same order as Dense's blocks.
+template <int W, int NF>
+SA_INLINE void DenseRest(const double* w, const double* b, int out, int in, const double* x,
+                         double* y, int j) {
+  using D = typename Vec<W>::D;
+  const int rest = out - j - NF * W;
+  D acc[NF + 1] = {};
+  for (int f = 0; f < NF; ++f) acc[f] = Load<D>(b + j + f * W);
+  double tmp[W] = {};
+  if (rest > 0) {
+    std::memcpy(tmp, b + j + NF * W, sizeof(double) * rest);
+    acc[NF] = Load<D>(tmp);
+  }
+  const double* c = w + j;
+  if (rest == 0) {
+    for (int k = 0; k < in; ++k, c += out) {
+      const D xk = Splat<D>(x[k]);
+      for (int f = 0; f < NF; ++f) acc[f] = acc[f] + Load<D>(c + f * W) * xk;
+    }
+  } else {
+    const double* end = w + static_cast<size_t>(out) * in;
+    int k = 0;
+    for (; k < in && c + NF * W + W <= end; ++k, c += out) {
+      const D xk = Splat<D>(x[k]);
+      for (int f = 0; f < NF; ++f) acc[f] = acc[f] + Load<D>(c + f * W) * xk;
+      acc[NF] = acc[NF] + Load<D>(c + NF * W) * xk;
+    }
+    for (; k < in; ++k, c += out) {
+      const D xk = Splat<D>(x[k]);
+      for (int f = 0; f < NF; ++f) acc[f] = acc[f] + Load<D>(c + f * W) * xk;
+      double col[W] = {};
+      std::memcpy(col, c + NF * W, sizeof(double) * rest);
+      acc[NF] = acc[NF] + Load<D>(col) * xk;
+    }
+  }
+  for (int f = 0; f < NF; ++f) Store(y + j + f * W, acc[f]);
+  if (rest > 0) {
+    Store(tmp, acc[NF]);
+    std::memcpy(y + j + NF * W, tmp, sizeof(double) * rest);
+  }
+}
+
+// DenseRest for nf = 0 .. NF whole vectors (compile-time register counts).
+template <int W, int NF>
+SA_INLINE void DenseRestDispatch(int nf, const double* w, const double* b, int out, int in,
+                                 const double* x, double* y, int j) {
+  if constexpr (NF == 0) {
+    DenseRest<W, 0>(w, b, out, in, x, y, j);
+  } else {
+    if (nf == NF)
+      DenseRest<W, NF>(w, b, out, in, x, y, j);
+    else
+      DenseRestDispatch<W, NF - 1>(nf, w, b, out, in, x, y, j);
+  }
+}
+
 // y = b + sum_k W[:, k] x[k], k ascending (see mlp.h). W column-major out x in.
 template <int W>
 SA_INLINE void Dense(const double* w, const double* b, int out, int in, const double* x,
@@ -119,32 +179,7 @@ SA_INLINE void Dense(const double* w, const double* b, int out, int in, const do
     }
     for (int a = 0; a < kAcc; ++a) Store(y + j + a * W, acc[a]);
   }
-  for (; j + W <= out; j += W) {
-    D acc = Load<D>(b + j);
-    const double* c = w + j;
-    for (int k = 0; k < in; ++k, c += out) acc = acc + Load<D>(c) * Splat<D>(x[k]);
-    Store(y + j, acc);
-  }
-  // Fewer than W outputs left (e.g. the 3 action means): one partially used vector accumulator.
-  // Its spare lanes read the next column's values (or zeros at the end of W) and are discarded;
-  // the used lanes follow the same order as above.
-  const int rest = out - j;
-  if (rest > 0) {
-    double tmp[W] = {};
-    std::memcpy(tmp, b + j, sizeof(double) * rest);
-    D acc = Load<D>(tmp);
-    const double* c = w + j;
-    const double* end = w + static_cast<size_t>(out) * in;
-    int k = 0;
-    for (; k < in && c + W <= end; ++k, c += out) acc = acc + Load<D>(c) * Splat<D>(x[k]);
-    for (; k < in; ++k, c += out) {
-      double col[W] = {};
-      std::memcpy(col, c, sizeof(double) * rest);
-      acc = acc + Load<D>(col) * Splat<D>(x[k]);
-    }
-    Store(tmp, acc);
-    std::memcpy(y + j, tmp, sizeof(double) * rest);
-  }
+  if (j < out) DenseRestDispatch<W, kAcc - 1>((out - j) / W, w, b, out, in, x, y, j);
 }
 
 template <int W>
