@@ -53,6 +53,7 @@ TrainConfig Parse(ConfigReader& r) {
   c.normalize_advantage = p.Bool("normalize_advantage", c.normalize_advantage);
   c.adam_eps = p.PositiveDouble("adam_eps", c.adam_eps);
   c.grad_shards = p.Int32("grad_shards", c.grad_shards, 1, 64);
+  c.learner_precision = p.Choice("learner_precision", c.learner_precision, {"float64", "float32"});
   if (int64_t{c.n_steps} * c.n_envs < c.batch_size)
     p.Fail("batch_size", "batch_size " + std::to_string(c.batch_size) +
                              " exceeds the rollout size n_steps * n_envs = " +
@@ -136,6 +137,7 @@ std::string TrainConfig::ToYaml() const {
     << "  normalize_advantage: " << b(normalize_advantage) << "\n"
     << "  adam_eps: " << adam_eps << "\n"
     << "  grad_shards: " << grad_shards << "\n"
+    << "  learner_precision: " << learner_precision << "\n"
     << "policy:\n"
     << "  hidden: [";
   for (size_t i = 0; i < hidden.size(); ++i) o << (i ? ", " : "") << hidden[i];

@@ -37,6 +37,10 @@ struct TrainConfig {
   bool normalize_advantage = true;
   double adam_eps = 1e-5;
   int grad_shards = 2;     // fixed gradient shards (results do not depend on the thread count)
+  // The learner's arithmetic (ppo/learner.h): "float64" (default) or "float32" (2-3x faster
+  // updates, as PyTorch/SB3 train; on the quality bar's seeds 1-3 PC1-PC1 ended at 1.10-1.21x the
+  // PI's RMSE with it against 0.97-1.05x in float64: docs/training.md).
+  std::string learner_precision = "float64";
 
   // policy:
   std::vector<int> hidden = {64, 64};

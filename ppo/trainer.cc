@@ -85,7 +85,9 @@ Trainer::Trainer(TrainConfig cfg, EnvFactory make_envs, int threads, Dist* dist)
   shape.hidden = cfg_.hidden;
   layout_ = ParamLayout(shape);
   learner_ =
-      std::make_unique<Learner>(layout_, cfg_.batch_size, cfg_.grad_shards, threads_, dist_);
+      std::make_unique<Learner>(layout_, cfg_.batch_size, cfg_.grad_shards, threads_, dist_,
+                                cfg_.learner_precision == "float32" ? LearnerPrecision::kFloat32
+                                                                    : LearnerPrecision::kFloat64);
   params_ = Eigen::VectorXd::Zero(layout_.size);
   grad_ = Eigen::VectorXd::Zero(layout_.size);
   adam_.eps = cfg_.adam_eps;

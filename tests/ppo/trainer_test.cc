@@ -157,6 +157,35 @@ TEST(TrainConfig, LogStdScheduleIsReadStrictly) {
   EXPECT_THROW(ParseTrainConfig(head + "  log_std_schedule: cosine\n", "t.yaml"), InputError);
 }
 
+// ppo.learner_precision: float64 by default (the committed policies' arithmetic), float32 on
+// request; saved with the run; a float32 trainer is deterministic across thread counts too and
+// its parameters differ from the float64 trainer's (the key reaches the learner).
+TEST(TrainConfig, LearnerPrecisionIsReadSavedAndUsed) {
+  EXPECT_EQ(ToyConfig().learner_precision, "float64");
+  TrainConfig c = ParseTrainConfig("env: toy.yaml\nppo: {learner_precision: float32}\n", "t.yaml");
+  EXPECT_EQ(c.learner_precision, "float32");
+  EXPECT_NE(c.ToYaml().find("learner_precision: float32"), std::string::npos);
+  try {
+    ParseTrainConfig("env: toy.yaml\nppo: {learner_precision: half}\n", "t.yaml");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("learner_precision"), std::string::npos) << e.what();
+  }
+  TrainConfig f32 = ToyConfig(), f64 = ToyConfig();
+  f32.learner_precision = "float32";
+  Trainer a(f32, Toy(), 1), b(f32, Toy(), 2), d(f64, Toy(), 1);
+  a.Start();
+  b.Start();
+  d.Start();
+  for (int i = 0; i < 3; ++i) {
+    a.Iterate();
+    b.Iterate();
+    d.Iterate();
+  }
+  EXPECT_EQ(StateBytes(a), StateBytes(b));
+  EXPECT_NE(StateBytes(a), StateBytes(d));
+}
+
 TEST(TrainConfig, EnvOverridesAreKeptAndSaved) {
   // env_overrides is a mapping of the env config's shape; the env config's strict reader checks
   // its keys (tests/envs/config_test.cc), the train config keeps it and writes it back.
