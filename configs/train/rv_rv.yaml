@@ -4,6 +4,13 @@ env: ../envs/rv_rv.yaml
 n_envs: 8
 total_steps: 500000     # 40-44 s on 1 thread (docs/training.md)
 seed: 1
+env_overrides:
+  # Beyond the evaluated 15 deg (issue 12): demonstration errors to 22 deg. With the direction cost
+  # the estimate commits to the door, and trained only to 15 deg it held 0.875 at 22.5 deg (40
+  # episodes); to 22 deg: 0.925, and the default range's force stays at 1.02x the classical law
+  # (to 28 deg with a hand of x0.5-4: 1.37x, docs/training.md).
+  randomisation:
+    max_error_deg: 22
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
   batch_size: 256         # minibatch
