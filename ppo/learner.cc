@@ -615,6 +615,172 @@ class LearnerImpl final : public Learner::Impl {
   std::vector<Shard> shards_;
 };
 
+// kFloat64: the learner as it was before the float32 kernels (Eigen double GEMMs, column-major
+// activations, the project's double tanh), kept verbatim so that a float64 run trains the same
+// bits as every run before issue 12's float32 learner (and the committed policies stay
+// reproducible). Compiled with this file's flags (-ffp-contract=off: Eigen's packet code and its
+// scalar peel must not differ by an FMA, or the bits would depend on heap addresses).
+class LegacyImpl final : public Learner::Impl {
+  using MapM = Eigen::Map<Eigen::MatrixXd>;
+  using CMapM = Eigen::Map<const Eigen::MatrixXd>;
+  using CMapV = Eigen::Map<const Eigen::VectorXd>;
+  struct Shard {
+    Eigen::MatrixXd x, a;                 // obs_dim x m, act_dim x m
+    std::vector<Eigen::MatrixXd> ha, hc;  // per layer outputs (actor, critic)
+    Eigen::MatrixXd d0, d1;               // backward deltas (max_width x m)
+    Eigen::VectorXd logp_old, adv, ret;   // m
+    Eigen::VectorXd inv_std;              // act_dim
+  };
+
+ public:
+  LegacyImpl(const ParamLayout& layout, int m, int shards) : layout_(layout) {
+    const NetShape& s = layout.shape;
+    ws_.resize(shards);
+    for (Shard& w : ws_) {
+      w.x.resize(s.obs_dim, m);
+      w.a.resize(s.act_dim, m);
+      for (const auto& l : layout.actor) w.ha.emplace_back(l.out, m);
+      for (const auto& l : layout.critic) w.hc.emplace_back(l.out, m);
+      w.d0.resize(layout.max_width, m);
+      w.d1.resize(layout.max_width, m);
+      w.logp_old.resize(m);
+      w.adv.resize(m);
+      w.ret.resize(m);
+      w.inv_std.resize(s.act_dim);
+    }
+  }
+
+  void Prepare(const double*) override {}
+
+  void RunShard(int shard, const double* params, const RolloutView& data, const int* idx, int m,
+                double inv_batch, double adv_mean, double adv_inv_std, const LossConfig& cfg,
+                double* out) override {
+    Shard& s = ws_[shard];
+    const NetShape& sh = layout_.shape;
+    const int od = sh.obs_dim, ad = sh.act_dim;
+    for (int j = 0; j < m; ++j) {
+      const int k = idx[j];
+      std::copy(data.obs + int64_t{k} * od, data.obs + int64_t{k} * od + od, s.x.col(j).data());
+      std::copy(data.actions + int64_t{k} * ad, data.actions + int64_t{k} * ad + ad,
+                s.a.col(j).data());
+      s.logp_old[j] = data.log_probs[k];
+      s.adv[j] = (data.advantages[k] - adv_mean) * adv_inv_std;
+      s.ret[j] = data.returns[k];
+    }
+    Forward(layout_.actor, params, s.x, s.ha, m);
+    Forward(layout_.critic, params, s.x, s.hc, m);
+
+    // Policy head: z = (a - mu) / sigma, logp = -0.5 |z|^2 - sum log sigma - k/2 log 2 pi.
+    CMapV log_std(params + layout_.log_std, ad);
+    double sum_log_std = 0;
+    for (int k = 0; k < ad; ++k) {
+      sum_log_std += log_std[k];
+      s.inv_std[k] = std::exp(-log_std[k]);
+    }
+    const Eigen::MatrixXd& mu = s.ha.back();
+    auto dmu = s.d0.topLeftCorner(ad, m);
+    double* g_log_std = out + layout_.log_std;
+    for (int k = 0; k < ad; ++k) g_log_std[k] = 0;
+    double pg = 0, kl = 0, clipped = 0;
+    for (int j = 0; j < m; ++j) {
+      double zz = 0;
+      for (int k = 0; k < ad; ++k) {
+        const double z = (s.a(k, j) - mu(k, j)) * s.inv_std[k];
+        dmu(k, j) = z;
+        zz += z * z;
+      }
+      const double logp = -0.5 * zz - sum_log_std - ad * kHalfLog2Pi;
+      const double log_ratio = logp - s.logp_old[j];
+      const double ratio = std::exp(log_ratio);
+      double dl_dlogp;
+      pg += ClippedSurrogate(s.adv[j], ratio, cfg.clip_range, &dl_dlogp);
+      kl += (ratio - 1.0) - log_ratio;
+      clipped += std::fabs(ratio - 1.0) > cfg.clip_range ? 1.0 : 0.0;
+      const double g = dl_dlogp * inv_batch;
+      // d logp / d mu_k = z_k / sigma_k; d logp / d log_sigma_k = z_k^2 - 1
+      for (int k = 0; k < ad; ++k) {
+        const double z = dmu(k, j);
+        g_log_std[k] += g * (z * z - 1.0);
+        dmu(k, j) = g * z * s.inv_std[k];
+      }
+    }
+    Backward(layout_.actor, s.ha, s, m, params, out);
+
+    // Value head: vf_coef * mean (V - R)^2.
+    const Eigen::MatrixXd& v = s.hc.back();
+    auto dv = s.d0.topLeftCorner(1, m);
+    double vs = 0;
+    for (int j = 0; j < m; ++j) {
+      const double e = v(0, j) - s.ret[j];
+      vs += e * e;
+      dv(0, j) = 2.0 * cfg.vf_coef * e * inv_batch;
+    }
+    Backward(layout_.critic, s.hc, s, m, params, out);
+    double* stats = out + layout_.size;
+    stats[0] = pg;
+    stats[1] = vs;
+    stats[2] = kl;
+    stats[3] = clipped;
+  }
+
+  void Values(const double* params, const double* obs, int n, double* values) override {
+    Shard& s = ws_[0];
+    const int cap = static_cast<int>(s.x.cols());
+    const int od = layout_.shape.obs_dim;
+    for (int lo = 0; lo < n; lo += cap) {
+      const int m = std::min(cap, n - lo);
+      s.x.leftCols(m) = CMapM(obs + int64_t{lo} * od, od, m);
+      Forward(layout_.critic, params, s.x, s.hc, m);
+      for (int j = 0; j < m; ++j) values[lo + j] = s.hc.back()(0, j);
+    }
+  }
+
+ private:
+  // Batched forward of one MLP: h[l] = act(W_l h[l-1] + b_l), last layer linear.
+  static void Forward(const std::vector<ParamLayout::Layer>& layers, const double* params,
+                      const Eigen::MatrixXd& x, std::vector<Eigen::MatrixXd>& h, int m) {
+    for (size_t l = 0; l < layers.size(); ++l) {
+      const auto& L = layers[l];
+      CMapM w(params + L.w, L.out, L.in);
+      CMapV b(params + L.b, L.out);
+      auto out = h[l].leftCols(m);
+      if (l == 0)
+        out.noalias() = w * x.leftCols(m);
+      else
+        out.noalias() = w * h[l - 1].leftCols(m);
+      out.colwise() += b;
+      if (l + 1 < layers.size())
+        policies::ActivateInPlace(policies::Activation::kTanh, out.data(), L.out * m);
+    }
+  }
+
+  // Backpropagates the delta of the last layer (in s.d0's top rows) through `layers`, writing
+  // the weight and bias gradients into `grad`.
+  static void Backward(const std::vector<ParamLayout::Layer>& layers,
+                       const std::vector<Eigen::MatrixXd>& h, Shard& s, int m,
+                       const double* params, double* grad) {
+    Eigen::MatrixXd* d = &s.d0;
+    Eigen::MatrixXd* dn = &s.d1;
+    for (int l = static_cast<int>(layers.size()) - 1; l >= 0; --l) {
+      const auto& L = layers[l];
+      auto dl = d->topLeftCorner(L.out, m);
+      const Eigen::MatrixXd& in = l == 0 ? s.x : h[l - 1];
+      MapM(grad + L.w, L.out, L.in).noalias() = dl * in.leftCols(m).transpose();
+      Eigen::Map<Eigen::VectorXd>(grad + L.b, L.out) = dl.rowwise().sum();
+      if (l > 0) {
+        auto dp = dn->topLeftCorner(L.in, m);
+        dp.noalias() = CMapM(params + L.w, L.out, L.in).transpose() * dl;
+        // tanh' = 1 - tanh^2
+        dp.array() *= 1.0 - in.leftCols(m).array().square();
+        std::swap(d, dn);
+      }
+    }
+  }
+
+  ParamLayout layout_;
+  std::vector<Shard> ws_;
+};
+
 }  // namespace
 
 Learner::Learner(const ParamLayout& layout, int max_batch, int shards, int threads, Dist* dist,
@@ -631,7 +797,7 @@ Learner::Learner(const ParamLayout& layout, int max_batch, int shards, int threa
   if (precision == LearnerPrecision::kFloat32)
     impl_ = new LearnerImpl<float>(layout, m, n_shards_);
   else
-    impl_ = new LearnerImpl<double>(layout, m, n_shards_);
+    impl_ = new LegacyImpl(layout, m, n_shards_);
 }
 
 Learner::~Learner() { delete impl_; }
@@ -696,22 +862,9 @@ void Learner::Values(const double* params, const double* obs, int n, double* val
 }
 
 double ClipGradNorm(double* grad, int n, double max_norm) {
-  // The sum of squares in 8 interleaved partial sums (element i into sum i % 8), combined in a
-  // fixed order: vectorised, and the same bits wherever the array sits.
-  using V = Simd<double>::V;
-  V s0{}, s1{};
-  int i = 0;
-  for (; i + 8 <= n; i += 8) {
-    const V a = LoadV<V>(grad + i), b = LoadV<V>(grad + i + 4);
-    s0 = s0 + a * a;
-    s1 = s1 + b * b;
-  }
-  double part[8];
-  StoreV(part, s0);
-  StoreV(part + 4, s1);
-  for (int k = 0; i < n; ++i, ++k) part[k] += grad[i] * grad[i];
-  const double sq = ((part[0] + part[1]) + (part[2] + part[3])) +
-                    ((part[4] + part[5]) + (part[6] + part[7]));
+  // One sequential sum (not partial sums): the bits of every earlier run.
+  double sq = 0;
+  for (int i = 0; i < n; ++i) sq += grad[i] * grad[i];
   const double norm = std::sqrt(sq);
   const double coef = max_norm / (norm + 1e-6);
   if (coef < 1.0)

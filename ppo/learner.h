@@ -47,13 +47,15 @@ struct LossStats {
 /// derivative with respect to log r (torch's subgradient: full gradient at the boundary).
 double ClippedSurrogate(double advantage, double ratio, double clip, double* dloss_dlogratio);
 
-/// The arithmetic of the learner's matrix products, activations and deltas. kFloat32 (the
-/// trainer's, as SB3 / PyTorch train in float32): parameters, Adam and every sum over shards stay
-/// double; each minibatch converts the weights to float once, and the per-sample loss terms (log-
-/// probabilities, ratios, value errors, the log-std gradient) are computed in double from the
-/// float network outputs. kFloat64: the same kernels in double (the finite-difference tests).
-/// Either way every output element is one fixed chain of multiply-adds (bias, then inputs or
-/// samples in ascending order), so the bits depend neither on heap addresses, tiling nor threads.
+/// The arithmetic of the learner's matrix products, activations and deltas.
+/// kFloat32 (the default; SB3 / PyTorch train in float32): register-blocked float kernels with
+/// FMA. Parameters, Adam and every sum over shards stay double; each minibatch converts the
+/// weights to float once, and the per-sample loss terms (log-probabilities, ratios, value errors,
+/// the log-std gradient) are computed in double from the float network outputs. Every output
+/// element is one fixed chain of multiply-adds (bias, then inputs or samples in ascending order),
+/// so the bits depend neither on heap addresses, tiling nor threads.
+/// kFloat64: the learner of every run before the float32 kernels (Eigen double GEMMs, the
+/// project's double tanh), bit for bit; 2-3x slower (README, "Learner throughput").
 enum class LearnerPrecision { kFloat32, kFloat64 };
 
 class Learner {
@@ -104,8 +106,7 @@ class Learner {
 };
 
 /// Scales `grad` so that its L2 norm is at most `max_norm` (coefficient max/(norm + 1e-6), as
-/// clip_grad_norm_). Returns the norm before clipping (the sum of squares taken in 8 interleaved
-/// partial sums, a fixed order).
+/// clip_grad_norm_). Returns the norm before clipping.
 double ClipGradNorm(double* grad, int n, double max_norm);
 
 /// torch.optim.Adam (no weight decay, no amsgrad).

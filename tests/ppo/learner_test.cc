@@ -59,7 +59,8 @@ TEST_P(GradientCheck, EveryParameterMatchesFiniteDifferences) {
   Data d = MakeData(L, p, 37, 11);
   LossConfig c;
   c.ent_coef = 0.01;
-  // The double instantiation of the kernels: finite differences cannot resolve float32 losses.
+  // The float64 learner: finite differences cannot resolve float32 losses (float32 is checked
+  // against float64 below).
   Learner learner(L, 37, shards, 1, nullptr, LearnerPrecision::kFloat64);
   Eigen::VectorXd g(L.size);
   learner.LossAndGradient(p.data(), d.view(), d.idx.data(), d.n, c, g.data());
