@@ -143,7 +143,7 @@ TEST(Failures, GroupedByTheirConditionWithoutValues) {
 // nothing else (the cost is a reward term, not physics).
 TEST(DirectionCost, ChargesTheEstimatesAngleToTheTrueDirection) {
   for (const char* skill : {"rv_rv", "pr_pr"}) {
-    EnvConfig plain = LoadEnvConfig(Config(skill));
+    EnvConfig plain = WithOverride(skill, {"reward.direction_cost_n_per_deg=0"});
     EnvConfig costly = WithOverride(skill, {"reward.direction_cost_n_per_deg=0.5"});
     ASSERT_EQ(costly.direction.direction_cost_n_per_deg, 0.5);
     auto a = MakeEnvs(plain, 1), b = MakeEnvs(costly, 1);
