@@ -15,13 +15,17 @@ constexpr double kPi = 3.14159265358979323846;
 // Regularisation of the null-space projector (J J^T + eps I)^-1: small enough that the posture
 // step leaks < 1e-7 of itself into the task for a well-conditioned Jacobian.
 constexpr double kNullSpaceEps = 1e-10;
-// Fraction of a joint's range near each limit where the posture term pushes away from it.
+// Fraction of a joint's range near each limit where the limit avoidance acts (the step's weight
+// grows and the null-space term pushes away from the limit).
 constexpr double kLimitMargin = 0.1;
 // Largest joint change of the posture term per iteration (rad or m).
 constexpr double kMaxPostureStep = 0.05;
 // An attempt "stalls" (and restarts) when its cost has not dropped by 20% within this many iterations.
 constexpr int kStallWindow = 10;
 constexpr double kStallRatio = 0.8;
+// The limit push turns off for the rest of a solve at the first iteration whose squared error is
+// above this fraction of the previous one's.
+constexpr double kPushStallRatio = 0.5;
 
 }  // namespace
 
@@ -79,6 +83,7 @@ IkSolver::IkSolver(std::shared_ptr<const Robot> robot, const IkOptions& options)
   dq_.resize(n_);
   best_q_.resize(n_);
   posture_w_.resize(n_);
+  limit_s_.resize(n_);
   jac_.resize(6, n_);
   for (int i = 0; i < n_; ++i) posture_w_[i] = robot_->joints()[i].posture_weight;
 }
@@ -113,27 +118,51 @@ void IkSolver::Evaluate(const Pose& target) {
   }
 }
 
-void IkSolver::PostureGradient(VecN* v) const {
+void IkSolver::PostureGradient(bool home, bool limits, VecN* v) const {
   const auto& joints = robot_->joints();
-  const double k = options_.posture_gain;
+  const double k = home ? options_.posture_gain : 0.0;
+  const double kl = limits ? options_.limit_gain : 0.0;
   for (int i = 0; i < n_; ++i) {
-    const double home = robot_->home()[i];
+    const double h = robot_->home()[i];
     if (joints[i].kind == JointKind::kContinuous) {
-      (*v)[i] = k * posture_w_[i] * std::remainder(home - q_[i], 2 * kPi);
+      (*v)[i] = k * posture_w_[i] * std::remainder(h - q_[i], 2 * kPi);
       continue;
     }
-    (*v)[i] = k * posture_w_[i] * (home - q_[i]);
+    (*v)[i] = k * posture_w_[i] * (h - q_[i]);
     // Joint-limit avoidance: a push away from a limit within the last kLimitMargin of the range,
     // so redundant arms leave limits through the null space before they block the task.
     const double margin = kLimitMargin * (joints[i].upper - joints[i].lower);
     if (q_[i] > joints[i].upper - margin)
-      (*v)[i] -= k * (q_[i] - (joints[i].upper - margin)) / margin;
+      (*v)[i] -= kl * (q_[i] - (joints[i].upper - margin)) / margin;
     else if (q_[i] < joints[i].lower + margin)
-      (*v)[i] += k * ((joints[i].lower + margin) - q_[i]) / margin;
+      (*v)[i] += kl * ((joints[i].lower + margin) - q_[i]) / margin;
   }
 }
 
-void IkSolver::Step(double lambda, bool posture) {
+void IkSolver::LimitWeights(const VecN& dir) {
+  // `dir` is the plain step: a joint is weighted only while the task moves it toward its nearer
+  // limit (as Chan & Dubey 1995 weigh by the limit cost's gradient), so the weight never holds
+  // a joint near a limit it is leaving.
+  const auto& joints = robot_->joints();
+  for (int i = 0; i < n_; ++i) {
+    limit_s_[i] = 1.0;
+    const double range = joints[i].upper - joints[i].lower;
+    if (options_.limit_weight <= 0 || !(range > 0) || !std::isfinite(range)) continue;
+    // Inside the last kLimitMargin of the range (d = distance to the nearer limit over the
+    // range, d0 = kLimitMargin): w = 1 + limit_weight ((d0 - d) / d)^2, 1 at the zone's edge
+    // (with zero slope), infinite at the limit; outside the zone w = 1, so a joint in mid-range
+    // is never preferred over another (continuous joints have no zone).
+    const double x = std::clamp((q_[i] - joints[i].lower) / range, 0.0, 1.0);
+    const double d = std::min(x, 1.0 - x);
+    if (d >= kLimitMargin) continue;
+    const double toward = x < 0.5 ? -1.0 : 1.0;  // direction of the nearer limit
+    if (!(toward * dir[i] > 0)) continue;  // moving away from it (or not moving)
+    const double r = (kLimitMargin - d) / d;  // +inf at the limit: s = 0, the joint frozen
+    limit_s_[i] = 1.0 / std::sqrt(1.0 + options_.limit_weight * r * r);
+  }
+}
+
+void IkSolver::Step(double lambda, bool home, bool limits) {
   // Clamping loop: joints whose step would cross a limit are fixed at that limit; the rest of
   // the step is recomputed from the remaining error with the remaining joints.
   VecN free = VecN::Ones(n_);
@@ -141,19 +170,48 @@ void IkSolver::Step(double lambda, bool posture) {
   Mat6N jf(6, n_);
   for (int pass = 0; pass <= n_; ++pass) {
     jf = jac_ * free.asDiagonal();
-    const Eigen::Matrix<double, 6, 6> jjt = jf * jf.transpose();
+    const Eigen::Matrix<double, 6, 6> jjt_plain = jf * jf.transpose();
+    Eigen::Matrix<double, 6, 6> jjt = jjt_plain;
     const Vec6 residual = e_ - jac_ * fixed_dq;
     Eigen::LDLT<Eigen::Matrix<double, 6, 6>> damped(jjt +
                                                     lambda * Eigen::Matrix<double, 6, 6>::Identity());
+    // The damped least-squares step sets what the step does to the task, J dq.
     dq_ = jf.transpose() * damped.solve(residual);
-    if (posture) {
-      // Null-space step toward home: v - J^+ J v (keeps the arm near a natural posture).
+    // Joint-limit weighting: the same task motion J dq made with the least weighted norm
+    // dq^T W dq (W = diag(1 / s^2) from LimitWeights), dq = W^-1 J^T (J W^-1 J^T)^-1 J dq. A
+    // joint approaching its limit takes less of it and the rest of a redundant arm more, so it
+    // slows down smoothly instead of stopping at the limit within one step. It only
+    // redistributes what the task asks: no self-motion (a still target moves nothing), the same
+    // task progress as the plain step (the damping is the plain step's), and for a
+    // non-redundant arm the same step. So it is active in every solve, tracking included.
+    if (pass == 0) LimitWeights(dq_);
+    const VecN s = free.cwiseProduct(limit_s_);
+    const bool weighted = (s - free).cwiseAbs().maxCoeff() > 0;
+    if (weighted) {
+      jf = jac_ * s.asDiagonal();
+      jjt = jf * jf.transpose();
+      Eigen::LDLT<Eigen::Matrix<double, 6, 6>> weighted(
+          jjt + kNullSpaceEps * Eigen::Matrix<double, 6, 6>::Identity());
+      const Vec6 task = jac_ * dq_;
+      dq_ = s.asDiagonal() * (jf.transpose() * weighted.solve(task));
+    }
+    if (home || limits) {
+      // Null-space step toward home and away from the limits: v - W^-1 J^T (J W^-1 J^T)^-1 J v
+      // (the projector of the weighted metric, so the task step is unchanged).
       VecN v(n_);
-      PostureGradient(&v);
+      PostureGradient(home, limits, &v);
       v = v.cwiseProduct(free);
       Eigen::LDLT<Eigen::Matrix<double, 6, 6>> exact(
           jjt + kNullSpaceEps * Eigen::Matrix<double, 6, 6>::Identity());
-      v = v - jf.transpose() * exact.solve(jf * v);
+      v = v - s.asDiagonal() * (jf.transpose() * exact.solve(jac_ * v));
+      if (weighted) {
+        // A nearly frozen joint leaves J W^-1 J^T close to singular, and the weighted projector
+        // inexact: the plain projector removes what is left of the task motion.
+        const Mat6N jp = jac_ * free.asDiagonal();
+        Eigen::LDLT<Eigen::Matrix<double, 6, 6>> plain(
+            jjt_plain + kNullSpaceEps * Eigen::Matrix<double, 6, 6>::Identity());
+        v = v - jp.transpose() * plain.solve(jac_ * v);
+      }
       // Cap the null-space step: a distant home must not dominate a solve, and the task error
       // the step induces (second order, ~|v|^2) must stay below the current error so that the
       // posture fades out as the solve converges.
@@ -187,6 +245,14 @@ IkSolver::Attempt IkSolver::Run(const Pose& target, int max_iterations, bool sto
   Attempt a;
   double checkpoint_cost = kInf;
   bool posture_on = options_.posture_gain > 0;
+  // The limit push stays on until convergence, in tracking solves too (the executor turns the
+  // home posture off there, executor/carrier.cc): it is zero outside the last kLimitMargin of
+  // each range, and its step is capped with the error (Step), so its second-order task error
+  // shrinks with it. Where it does not (near a singularity, joints held by the velocity bounds),
+  // the first iteration that fails to halve the squared error turns it off for the rest of the
+  // solve. A solve that starts converged (a still target) moves nothing.
+  bool limits_on = options_.limit_gain > 0;
+  double previous_cost = kInf;
   for (int it = 0;; ++it) {
     Evaluate(target);
     ++iterations_;
@@ -214,7 +280,9 @@ IkSolver::Attempt IkSolver::Run(const Pose& target, int max_iterations, bool sto
     // below posture_min_error_m it stays off, so its second-order task error cannot keep the
     // solve from converging.
     if (std::sqrt(cost) <= options_.posture_min_error_m) posture_on = false;
-    Step(lambda, posture_on);
+    if (cost > kPushStallRatio * previous_cost) limits_on = false;
+    previous_cost = cost;
+    Step(lambda, posture_on, limits_on);
     q_ += dq_;
     q_ = q_.cwiseMax(lower_).cwiseMin(upper_);
   }

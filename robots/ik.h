@@ -7,10 +7,14 @@
 // and anchors (identical to mj_jacSite restricted to the IK joints; a test checks it);
 // a damped least-squares step dq = J^T (J J^T + lambda I)^-1 e with lambda = damping +
 // error_damping * |e|^2 (Levenberg-Marquardt style: Gauss-Newton near the solution, gradient-like
-// far away); a null-space posture step toward home, active while the error is large; joint
-// limits handled by clamping: a joint whose step would leave its range is fixed at the limit and
-// the step is recomputed for the remaining joints (repeated until no joint violates); a per-joint
-// step limit; and, for global solves, random restarts within the limits when an attempt stalls.
+// far away), weighted per joint (dq = W^-1 J^T (J W^-1 J^T + lambda I)^-1 e): a joint in the last
+// 10% of its range moving toward the limit weighs more (IkOptions::limit_weight), so a redundant
+// arm shifts the motion onto joints far from their limits; a null-space step away from the limits
+// in that zone (limit_gain, every solve until converged, tracking included) and toward home
+// (posture_gain, while the error is large); joint limits handled by clamping: a joint whose step
+// would leave its range is fixed at the limit and the step is recomputed for the remaining
+// joints (repeated until no joint violates); a per-joint step limit; and, for global solves,
+// random restarts within the limits when an attempt stalls.
 //
 // Guarantees: the returned q is always finite and within the joint limits (also for unreachable
 // or invalid targets); the status says whether the tolerance was met. An invalid input (see
@@ -109,10 +113,14 @@ class IkSolver {
   Attempt Run(const Pose& target, int max_iterations, bool stop_on_stall);
   // Pose error at q_ (orientation rows weighted) and the weighted Jacobian.
   void Evaluate(const Pose& target);
-  // Posture gradient at q_: toward home, and away from joint limits near them.
-  void PostureGradient(VecN* v) const;
+  // Null-space gradient at q_: toward home (if `home`), away from joint limits near them (if
+  // `limits`).
+  void PostureGradient(bool home, bool limits, VecN* v) const;
+  // Joint-limit weights of the step into limit_s_ (W^-1/2 per joint, 1 = unweighted), given
+  // the plain step `dir`.
+  void LimitWeights(const VecN& dir);
   // Limit-aware damped least-squares step (with posture term) into dq_.
-  void Step(double lambda, bool posture);
+  void Step(double lambda, bool home, bool limits);
   void RandomQ();
   void Finish(int attempts, IkResult* out);
   // Starts a solve; false (and `out` filled as for an invalid input) if !IkInputValid.
@@ -127,7 +135,7 @@ class IkSolver {
   int n_;
   VecN lower_, upper_;    // effective limits of the current solve
   VecN step_limit_;       // per-joint step limit
-  VecN q_, dq_, best_q_, posture_w_;
+  VecN q_, dq_, best_q_, posture_w_, limit_s_;
   Vec6 e_;
   Mat6N jac_;
   double pos_err_ = 0, rot_err_ = 0;

@@ -213,6 +213,8 @@ class RobotLoader {
     o.max_step_m = c.Double("max_step_m", o.max_step_m, 1e-6, 1.0);
     o.posture_gain = c.Double("posture_gain", o.posture_gain, 0.0, 1.0);
     o.posture_min_error_m = c.Double("posture_min_error_m", o.posture_min_error_m, 0.0, 1.0);
+    o.limit_weight = c.Double("limit_weight", o.limit_weight, 0.0, 1e6);
+    o.limit_gain = c.Double("limit_gain", o.limit_gain, 0.0, 1.0);
     o.unreachable_pos_m = c.Double("unreachable_pos_m", o.unreachable_pos_m, 0.0, 10.0);
     o.unreachable_rot_rad = c.Double("unreachable_rot_rad", o.unreachable_rot_rad, 0.0, 4.0);
     o.seed = static_cast<uint64_t>(c.Int("seed", static_cast<int64_t>(o.seed), 0));

@@ -54,6 +54,14 @@ struct IkOptions {
   double max_step_m = 0.05;       ///< largest change of a prismatic joint per iteration
   double posture_gain = 0.1;      ///< fraction of the posture error corrected per iteration
   double posture_min_error_m = 1e-4;  ///< posture term active while the weighted error is above
+  /// Joint-limit weighting of every step, tracking included: a joint within the last 10% of its
+  /// range (d < 0.1 of it from the limit) and moving toward that limit is weighted by
+  /// 1 + limit_weight ((0.1 - d) / d)^2 in the least squares (infinite at the limit); 0 = off.
+  double limit_weight = 1.0;
+  /// Null-space push away from a limit within the last 10% of the range: limit_gain x the
+  /// intrusion over the zone's width (rad or m per iteration; limit_gain at the limit), in every
+  /// solve, tracking included, until converged; 0 = off. Independent of posture_gain.
+  double limit_gain = 0.1;
   double unreachable_pos_m = 0.01;    ///< best position error above this: status unreachable
   double unreachable_rot_rad = 0.1;   ///< best orientation error above this: status unreachable
   uint64_t seed = 1;              ///< seed of the restart generator of each solver
