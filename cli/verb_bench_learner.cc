@@ -39,7 +39,6 @@ void Run(const Opts& o) {
   ParamLayout L(s);
   sa::Rng r(1);
   Eigen::VectorXd p(L.size), g(L.size);
-  InitParams(L, 0.0, r, p.data());
   const int N = o.samples;
   std::vector<double> obs(size_t(N) * o.obs), act(size_t(N) * o.act), logp(N), adv(N), ret(N);
   for (double& x : obs) x = r.Normal();
@@ -50,36 +49,49 @@ void Run(const Opts& o) {
     ret[i] = r.Normal();
   }
   RolloutView view{N, obs.data(), act.data(), logp.data(), adv.data(), ret.data()};
-  Learner learner(L, o.batch, o.shards, o.threads);
-  Adam adam;
-  adam.Init(L.size);
   LossConfig lc;
   std::vector<int> perm(N);
-  std::vector<double> rates;
-  auto one_update = [&]() {
-    int64_t n_samples = 0;
-    for (int e = 0; e < o.epochs; ++e) {
-      std::iota(perm.begin(), perm.end(), 0);
-      for (int i = N - 1; i > 0; --i) std::swap(perm[i], perm[r.Below(uint64_t(i) + 1)]);
-      for (int lo = 0; lo + o.batch <= N; lo += o.batch) {
-        learner.LossAndGradient(p.data(), view, perm.data() + lo, o.batch, lc, g.data());
-        ClipGradNorm(g.data(), L.size, 0.5);
-        adam.Step(3e-4, g.data(), p.data());
-        n_samples += o.batch;
+  // Sorted rates of `repeats` timed updates (after a warm-up) in one precision, from the same
+  // initial parameters.
+  auto measure = [&](LearnerPrecision precision) {
+    InitParams(L, 0.0, r, p.data());
+    Learner learner(L, o.batch, o.shards, o.threads, nullptr, precision);
+    Adam adam;
+    adam.Init(L.size);
+    auto one_update = [&]() {
+      int64_t n_samples = 0;
+      for (int e = 0; e < o.epochs; ++e) {
+        std::iota(perm.begin(), perm.end(), 0);
+        for (int i = N - 1; i > 0; --i) std::swap(perm[i], perm[r.Below(uint64_t(i) + 1)]);
+        for (int lo = 0; lo + o.batch <= N; lo += o.batch) {
+          learner.LossAndGradient(p.data(), view, perm.data() + lo, o.batch, lc, g.data());
+          ClipGradNorm(g.data(), L.size, 0.5);
+          adam.Step(3e-4, g.data(), p.data());
+          n_samples += o.batch;
+        }
       }
+      return n_samples;
+    };
+    one_update();  // warm-up
+    std::vector<double> rates;
+    for (int k = 0; k < o.repeats; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const int64_t n = one_update();
+      const double dt =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rates.push_back(n / dt);
     }
-    return n_samples;
+    return rates;
   };
-  one_update();  // warm-up
-  for (int k = 0; k < o.repeats; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const int64_t n = one_update();
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rates.push_back(n / dt);
-  }
+  // float32 (ppo.learner_precision: float32, PyTorch's precision) first, then float64 (the
+  // trainer's default: the session-5 learner).
+  const std::vector<double> rates = measure(LearnerPrecision::kFloat32);
   std::vector<double> sorted = rates;
   std::sort(sorted.begin(), sorted.end());
   const double median = sorted[sorted.size() / 2];
+  std::vector<double> sorted64 = measure(LearnerPrecision::kFloat64);
+  std::sort(sorted64.begin(), sorted64.end());
+  const double median64 = sorted64[sorted64.size() / 2];
   const double flops_per_sample = [&] {
     double f = 0;  // forward 2 flops/MAC, backward ~2x forward (weights and inputs, minus input layer)
     for (const auto* layers : {&L.actor, &L.critic})
@@ -89,14 +101,15 @@ void Run(const Opts& o) {
       }
     return f;
   }();
-  std::printf("learner: obs %d act %d hidden %s minibatch %d shards %d threads %d, %s kernels "
-              "(the trainer's)\n", o.obs, o.act, sa::cli::NumberListText(o.hidden).c_str(),
-              o.batch, o.shards, o.threads,
-              learner.precision() == LearnerPrecision::kFloat32 ? "float32" : "float64");
-  std::printf("  sample-epochs/s: median %.0f (min %.0f, max %.0f over %d runs of %d x %d)\n",
+  std::printf("learner: obs %d act %d hidden %s minibatch %d shards %d threads %d\n", o.obs, o.act,
+              sa::cli::NumberListText(o.hidden).c_str(), o.batch, o.shards, o.threads);
+  std::printf("  sample-epochs/s: median %.0f (min %.0f, max %.0f over %d runs of %d x %d), float32 "
+              "(ppo.learner_precision: float32)\n",
               median, sorted.front(), sorted.back(), o.repeats, o.epochs, N);
   std::printf("  ~%.1f GFLOP/s in the matrix products (%.0f flop per sample)\n",
               median * flops_per_sample / 1e9, flops_per_sample);
+  std::printf("  float64 (the trainer's default): median %.0f (min %.0f, max %.0f)\n", median64,
+              sorted64.front(), sorted64.back());
   // PyTorch's same update side by side (scripts/learner_reference.py), only when Debian's
   // python3-torch is importable: the ratio is measured in one run, on one machine state.
   double torch_rate = -1;
@@ -118,7 +131,8 @@ void Run(const Opts& o) {
   }
   if (torch_rate > 0)
     std::printf("  PyTorch's same update (float32 as SB3, 1 thread): %.0f sample-epochs/s; this learner is "
-                "%.1fx faster (side by side)\n", torch_rate, median / torch_rate);
+                "%.1fx faster (side by side; float64 %.1fx)\n", torch_rate, median / torch_rate,
+                median64 / torch_rate);
   else
     std::printf("  PyTorch side by side: %s\n", torch_status.c_str());
   if (!o.json.empty()) {
@@ -131,11 +145,13 @@ void Run(const Opts& o) {
     j["threads"] = o.threads;
     j["sample_epochs_per_s_median"] = median;
     j["sample_epochs_per_s_runs"] = sa::Json(rates);
+    j["float64_sample_epochs_per_s_median"] = median64;
     j["gflops"] = median * flops_per_sample / 1e9;
     sa::Json t = sa::Json::MakeObject();
     t["status"] = torch_status;
     t["sample_epochs_per_s"] = torch_rate > 0 ? sa::Json(torch_rate) : sa::Json();
     t["speedup"] = torch_rate > 0 ? sa::Json(median / torch_rate) : sa::Json();
+    t["speedup_float64"] = torch_rate > 0 ? sa::Json(median64 / torch_rate) : sa::Json();
     j["pytorch"] = t;
     sa::WriteJson(o.json, j);
   }

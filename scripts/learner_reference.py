@@ -4,9 +4,10 @@
 Per minibatch, as SB3's PPO.train() and ppo/learner.h: a Gaussian actor (tanh MLP + state-free
 log-std) and a tanh MLP critic, the clipped surrogate with normalised advantages, the value loss,
 the entropy bonus, backward, gradient-norm clipping to 0.5 and an Adam step at 3e-4; one thread,
-float32 by default (SB3's, PyTorch's fast path, and the C++ learner's kernels since issue 12;
---dtype float64 for its float64 reference path). Prints 'torch_sample_epochs_per_s MEDIAN'. Needs
-Debian's python3-torch (a benchmark dependency only, never a build or test one).
+float32 by default (SB3's, PyTorch's fast path, and the C++ learner's float32 kernels,
+ppo.learner_precision: float32); --dtype float64 beside the C++ float64 learner (the trainer's
+default). Prints 'torch_sample_epochs_per_s MEDIAN'. Needs Debian's python3-torch (a benchmark
+dependency only, never a build or test one).
 
   /usr/bin/python3 scripts/learner_reference.py --obs 10 --act 3 --hidden 64,64 --batch 256 \
       --samples 8192 --epochs 10 --repeats 3
