@@ -35,8 +35,14 @@ ik:
 
 # The executor (docs/executor.md): where this robot works comfortably, how the hand hangs from
 # the tool site's body, and how stiff the joint PD is.
+# The workspace lies 0.30 m to the right of the base axis: the door's 60 deg turn (the fridge
+# handle swept to (-0.365, +0.268, 0) m of `work`, the hand turned about -z) needs ~2.1 rad of
+# wrist_2, and the hand pointing +x at y = 0 has wrist_2 = 1.30, so the turn ended past the wrist
+# singularity at wrist_2 = pi (3.43; IK unreachable in 2 of 20 door trials with the door-tracking
+# RV-RV policy, peak door force 21-25 N). Here: wrist_2 0.80 at the handle, 2.65 at 60 deg
+# (`robot ik`, base-frame poses), 0.5 rad clear of both singularities.
 workspace:
-  position: [0.70, 0.00, 0.80]  # world frame (base_link is 0.70 m above the world origin)
+  position: [0.70, -0.30, 0.80] # world frame (base_link is 0.70 m above the world origin)
   yaw_deg: 0
 hand_coupling:
   stiffness_n_per_m: 5000       # what the hand meets: the weld in series with the arm's servo
