@@ -47,26 +47,29 @@ struct Result {
   int64_t steps = 0;
   double train_s = NAN, rollout_s = NAN, learn_s = NAN, steps_per_s = NAN, eval_s = NAN;
   double success = NAN, mean_abs_force_n = NAN, force_rmse_n = NAN, detach = NAN, penalty = NAN;
+  double settled_rmse_n = NAN, dir_error_deg = NAN;
 };
 
 std::string Encode(const Result& r) {
   std::string st = r.status;
   std::replace(st.begin(), st.end(), '\t', ' ');
   std::replace(st.begin(), st.end(), '\n', ' ');
-  char b[512];
-  std::snprintf(b, sizeof b, "%d\t%d\t%lld\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t",
+  char b[640];
+  std::snprintf(b, sizeof b,
+                "%d\t%d\t%lld\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t"
+                "%.17g\t%.17g\t",
                 r.item, r.rank, static_cast<long long>(r.steps), r.train_s, r.rollout_s,
                 r.learn_s, r.steps_per_s, r.eval_s, r.success, r.mean_abs_force_n,
-                r.force_rmse_n, r.detach, r.penalty);
+                r.force_rmse_n, r.detach, r.penalty, r.settled_rmse_n, r.dir_error_deg);
   return b + st + "\n";
 }
 
 Result Decode(const std::string& line) {
   Result r;
   std::stringstream ss(line);
-  std::string f[14];
-  for (int i = 0; i < 13; ++i) std::getline(ss, f[i], '\t');
-  std::getline(ss, f[13]);
+  std::string f[16];
+  for (int i = 0; i < 15; ++i) std::getline(ss, f[i], '\t');
+  std::getline(ss, f[15]);
   auto d = [](const std::string& x) { return std::strtod(x.c_str(), nullptr); };
   r.item = std::atoi(f[0].c_str());
   r.rank = std::atoi(f[1].c_str());
@@ -81,7 +84,9 @@ Result Decode(const std::string& line) {
   r.force_rmse_n = d(f[10]);
   r.detach = d(f[11]);
   r.penalty = d(f[12]);
-  r.status = f[13];
+  r.settled_rmse_n = d(f[13]);
+  r.dir_error_deg = d(f[14]);
+  r.status = f[15];
   return r;
 }
 
@@ -91,6 +96,8 @@ void FillEval(const envs::EvalSummary& s, Result* r) {
   r->force_rmse_n = s.force_rmse_n;
   r->detach = s.detach_rate;
   r->penalty = s.overforce_rate;
+  r->settled_rmse_n = s.settled_rmse_n;
+  r->dir_error_deg = s.final_dir_error_deg;
 }
 
 double Now() {
@@ -120,7 +127,7 @@ bool Finished(const Job& job) {
 
 // The evaluation is cached beside the run (same episodes, seed and env config: reused).
 std::string EvalKey(const Sweep& s, const std::string& env_yaml) {
-  return "episodes " + std::to_string(s.episodes) + " seed " + std::to_string(s.eval_seed) +
+  return "sweep_eval 2 episodes " + std::to_string(s.episodes) + " seed " + std::to_string(s.eval_seed) +
          "\n" + env_yaml;
 }
 
@@ -176,6 +183,8 @@ Result RunJob(const Sweep& s, const Job& job, int threads) {
       r.force_rmse_n = cached.force_rmse_n;
       r.detach = cached.detach;
       r.penalty = cached.penalty;
+      r.settled_rmse_n = cached.settled_rmse_n;
+      r.dir_error_deg = cached.dir_error_deg;
       r.eval_s = cached.eval_s;
       return r;
     }
@@ -251,7 +260,8 @@ bool WriteTables(const Sweep& s, const std::vector<Result>& res, const Args& a) 
   const int nb = int(s.baselines.size());
   std::vector<std::vector<std::string>> table = {
       {"skill", "variant", "overrides", "seed", "steps", "success", "mean_abs_force_n",
-       "force_rmse_n", "detach", "penalty", "baseline", "ratio", "bar"}};
+       "force_rmse_n", "detach", "penalty", "baseline", "ratio", "settled_rmse_n",
+       "baseline_settled", "dir_error_deg", "baseline_dir_deg", "bar"}};
   std::vector<std::vector<std::string>> times = {
       {"skill", "variant", "overrides", "seed", "rank", "status", "train_s", "rollout_s",
        "learn_s", "steps_per_s", "eval_s"}};
@@ -278,12 +288,17 @@ bool WriteTables(const Sweep& s, const std::vector<Result>& res, const Args& a) 
       if (job.bar.ratio >= 0) met = met && ratio <= job.bar.ratio;
       if (job.bar.detach >= 0) met = met && !(r.detach > job.bar.detach);
       if (job.bar.penalty >= 0) met = met && r.penalty <= job.bar.penalty;
+      if (job.bar.settled >= 0)
+        met = met && r.settled_rmse_n <= job.bar.settled * b.settled_rmse_n;
+      if (job.bar.dir_error_deg >= 0) met = met && r.dir_error_deg <= job.bar.dir_error_deg;
       bar = met ? "met" : "MISSED";
     }
     table.push_back({job.name, job.variant, ov, std::to_string(job.seed), std::to_string(r.steps),
                      Fixed(r.success, 3), Fixed(r.mean_abs_force_n, 3), Fixed(r.force_rmse_n, 3),
                      Fixed(r.detach, 3), Fixed(r.penalty, 3), Fixed(metric(b), 3),
-                     ok ? Fixed(ratio, 3) + "x" : "-", bar});
+                     ok ? Fixed(ratio, 3) + "x" : "-", Fixed(r.settled_rmse_n, 3),
+                     Fixed(b.settled_rmse_n, 3), Fixed(r.dir_error_deg, 2),
+                     Fixed(b.dir_error_deg, 2), bar});
     times.push_back({job.name, job.variant, ov, std::to_string(job.seed), std::to_string(r.rank),
                      r.status, Fixed(r.train_s, 1), Fixed(r.rollout_s, 1), Fixed(r.learn_s, 1),
                      Fixed(r.steps_per_s, 0), Fixed(r.eval_s, 1)});

@@ -34,6 +34,8 @@ Bar ReadBar(ConfigReader r) {
   b.ratio = r.Double("ratio", -1, -1);
   b.detach = r.Double("detach", -1, -1, 1);
   b.penalty = r.Double("penalty", -1, -1, 1);
+  b.settled = r.Double("settled", -1, -1);
+  b.dir_error_deg = r.Double("dir_error_deg", -1, -1, 180);
   return b;
 }
 

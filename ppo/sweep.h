@@ -11,7 +11,8 @@
 //       variant: default                                 # optional
 //       config: ../train/pr_pr.yaml                      # relative to the sweep file
 //       metric: mean_abs_force_n                         # or force_rmse_n (the ratio's figure)
-//       bar: {success: 0.98, ratio: 1.1}                 # optional (also detach, penalty)
+//       bar: {success: 0.98, ratio: 1.1}                 # optional (also detach, penalty,
+//                                                        #  settled, dir_error_deg)
 //       overrides: {ppo.learning_rate: 5.0e-4}           # optional, numbers
 #pragma once
 
@@ -26,10 +27,12 @@
 namespace sa::ppo {
 
 /// The quality bar of a row (optional): success >= success, metric <= ratio x the baseline's,
-/// detach and penalty rates <= their bounds. A bound < 0 is not checked.
+/// detach and penalty rates <= their bounds, the settled force RMSE (PC1-PC1, after the first
+/// envs::kSettleSteps steps) <= settled x the baseline's, the final direction error (PR-PR,
+/// RV-RV) <= dir_error_deg. A bound < 0 is not checked.
 struct Bar {
   bool enabled = false;
-  double success = -1, ratio = -1, detach = -1, penalty = -1;
+  double success = -1, ratio = -1, detach = -1, penalty = -1, settled = -1, dir_error_deg = -1;
 };
 
 struct Override {

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -284,6 +285,51 @@ TEST(MpiSweep, FourJobsOverTwoRanksGiveTheSequentialTable) {
   for (size_t at = again.find("reused"); at != std::string::npos; at = again.find("reused", at + 1))
     ++reused;
   EXPECT_EQ(reused, 4u) << again;
+}
+
+}  // namespace
+
+namespace {
+
+// The bar's issue-12 bounds, on one process: a job that the table's direction error cannot meet
+// (<= 0 deg) is MISSED, the same job with a bound of 180 deg is met, and the columns carry the
+// policy's and the baseline's figures (RV-RV has a direction error, no settled RMSE).
+TEST(Sweep, DirectionAndSettledBoundsAreChecked) {
+  const std::string d = Dir("sweep_bar");
+  TinyConfig(d, "a", 512);
+  const std::string sweep = d + "/sweep.yaml";
+  std::ofstream(sweep) << "seeds: [1]\n"
+                       << "eval: {episodes: 6, seed: 12345, baseline: classical}\n"
+                       << "jobs:\n"
+                       << "  - {name: RV-RV, variant: loose, config: a.yaml, bar: {dir_error_deg: 180}}\n"
+                       << "  - {name: RV-RV, variant: tight, config: a.yaml, bar: {dir_error_deg: 0}}\n";
+  ASSERT_EQ(Sh(kBin + " sweep " + sweep + " --threads 1 --out " + d + "/out", d + "/log"), 0)
+      << Slurp(d + "/log");
+  std::istringstream table(Slurp(d + "/out/table.tsv"));
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(table, line)) {
+    std::vector<std::string> cells;
+    std::istringstream ls(line);
+    for (std::string c; std::getline(ls, c, '\t');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(it, rows[0].end()) << name;
+    return size_t(it - rows[0].begin());
+  };
+  for (size_t r : {1, 2}) {
+    const double dir = std::strtod(rows[r][col("dir_error_deg")].c_str(), nullptr);
+    const double base = std::strtod(rows[r][col("baseline_dir_deg")].c_str(), nullptr);
+    EXPECT_GT(dir, 0.0);
+    EXPECT_LT(dir, 180.0);
+    EXPECT_GT(base, 0.0);
+    EXPECT_EQ(rows[r][col("settled_rmse_n")], "nan");
+  }
+  EXPECT_EQ(rows[1][col("bar")], "met");
+  EXPECT_EQ(rows[2][col("bar")], "MISSED");
 }
 
 }  // namespace
