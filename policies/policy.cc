@@ -169,11 +169,30 @@ PolicyData RandomPolicyData(int obs_dim, const std::vector<int>& hidden, int act
   return d;
 }
 
+std::string PrecisionName(Precision p) {
+  return p == Precision::kFloat32 ? "float32" : "float64";
+}
+
+bool ParsePrecision(const std::string& name, Precision* p) {
+  if (name == "float64") {
+    *p = Precision::kFloat64;
+    return true;
+  }
+  if (name == "float32") {
+    *p = Precision::kFloat32;
+    return true;
+  }
+  return false;
+}
+
 void PolicyWorkspace::Resize(const Policy& p) {
   mlp_.Resize(p.data().actor);
   obs_n_.assign(p.obs_dim(), 0.0);
   mu_.assign(p.act_dim(), 0.0);
   noise_.assign(p.act_dim(), 0.0);
+  mlp_f32_.Resize(p.actor_float32());
+  obs_f32_.assign(p.obs_dim(), 0.0f);
+  mu_f32_.assign(p.act_dim(), 0.0f);
 }
 
 Policy::Policy(PolicyData data, std::string source)
@@ -186,6 +205,12 @@ Policy::Policy(PolicyData data, std::string source)
     act_std_[k] = std::exp(data_.log_std[k]);
     if (data_.action_scale[k] != 1.0 || data_.action_offset[k] != 0.0) affine_ = true;
   }
+  actor_f32_ = ToFloat32(data_.actor);
+  for (int i = 0; i < data_.obs_dim(); ++i) {
+    obs_mean_f32_.push_back(static_cast<float>(data_.obs_norm.mean[i]));
+    obs_inv_std_f32_.push_back(static_cast<float>(1.0 / obs_std_[i]));
+  }
+  obs_clip_f32_ = static_cast<float>(data_.obs_norm.clip);
 }
 
 std::shared_ptr<const Policy> Policy::FromData(PolicyData data, const std::string& source) {
@@ -208,6 +233,19 @@ void Policy::Normalize(const double* obs, double* z) const {
   for (int i = 0; i < n; ++i) z[i] = std::clamp((obs[i] - mean[i]) / sd[i], -c, c);
 }
 
+void Policy::NormalizeFloat32(const double* obs, float* z) const {
+  const int n = obs_dim();
+  if (!data_.obs_norm.enabled) {
+    for (int i = 0; i < n; ++i) z[i] = static_cast<float>(obs[i]);
+    return;
+  }
+  const float* mean = obs_mean_f32_.data();
+  const float* inv_sd = obs_inv_std_f32_.data();
+  const float c = obs_clip_f32_;
+  for (int i = 0; i < n; ++i)
+    z[i] = std::clamp((static_cast<float>(obs[i]) - mean[i]) * inv_sd[i], -c, c);
+}
+
 void Policy::Finish(const double* mu, double* action) const {
   const int n = act_dim();
   const double* lo = data_.action_low.data();
@@ -228,6 +266,17 @@ void Policy::ActorOutput(const double* obs, PolicyWorkspace& ws, double* mu) con
 
 void Policy::Act(const double* obs, PolicyWorkspace& ws, double* action) const {
   ActorOutput(obs, ws, ws.mu_.data());
+  Finish(ws.mu_.data(), action);
+}
+
+void Policy::ActorOutputFloat32(const double* obs, PolicyWorkspace& ws, double* mu) const {
+  NormalizeFloat32(obs, ws.obs_f32_.data());
+  MlpForward(actor_f32_, ws.obs_f32_.data(), ws.mlp_f32_, ws.mu_f32_.data());
+  for (int k = 0; k < act_dim(); ++k) mu[k] = ws.mu_f32_[k];
+}
+
+void Policy::ActFloat32(const double* obs, PolicyWorkspace& ws, double* action) const {
+  ActorOutputFloat32(obs, ws, ws.mu_.data());
   Finish(ws.mu_.data(), action);
 }
 
@@ -261,6 +310,36 @@ void Policy::VerifyReference() const {
           data_.reference_actor_output.data() + size_t(r) * a);
     Act(obs, ws, act.data());
     check("/reference/action", r, act.data(), data_.reference_action.data() + size_t(r) * a);
+  }
+  VerifyFloat32();
+}
+
+void Policy::VerifyFloat32() const {
+  PolicyWorkspace ws(*this);
+  const int o = obs_dim(), a = act_dim();
+  std::vector<double> got(a);
+  float32_problem_.clear();
+  float32_max_deviation_ = 0;
+  auto check = [&](const char* dataset, int row, const double* want) {
+    for (int k = 0; k < a; ++k) {
+      const double dev = std::fabs(got[k] - want[k]) / (1.0 + std::fabs(want[k]));
+      float32_max_deviation_ = std::max(float32_max_deviation_, dev);
+      if (dev <= kFloat32Tolerance || !float32_problem_.empty()) continue;
+      std::ostringstream os;
+      os.precision(17);
+      os << source_ << ": dataset '" << dataset << "': row " << row << " component " << k
+         << ": the file says " << want[k] << " but the float32 path computes " << got[k]
+         << " (beyond the float32 tolerance " << kFloat32Tolerance
+         << " (1 + |value|); use float64 for this policy)";
+      float32_problem_ = os.str();
+    }
+  };
+  for (int r = 0; r < data_.reference_count; ++r) {
+    const double* obs = data_.reference_obs.data() + size_t(r) * o;
+    ActorOutputFloat32(obs, ws, got.data());
+    check("/reference/actor_output", r, data_.reference_actor_output.data() + size_t(r) * a);
+    ActFloat32(obs, ws, got.data());
+    check("/reference/action", r, data_.reference_action.data() + size_t(r) * a);
   }
 }
 

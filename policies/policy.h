@@ -10,6 +10,14 @@
 //   a[k]  = clamp(action_offset[k] + action_scale[k] * mu[k], action_low[k], action_high[k])
 //           (the affine step is skipped when every scale is 1 and every offset 0)
 // The stochastic action replaces mu[k] by mu[k] + exp(log_std[k]) * n[k], n ~ N(0, 1).
+//
+// The float32 path (ActFloat32, Precision::kFloat32), a documented alternative to the reference:
+//   z[i]  = clamp((float(obs[i]) - float(obs_mean[i])) * float(1 / sqrt(obs_var[i] + obs_eps)),
+//                 -float(obs_clip), float(obs_clip))                       (in float)
+//   mu    = double(MlpForward(float32 actor, z))      (policies/mlp.h, the float32 kernel)
+//   a[k]  = the same affine map and clamp as above, in double.
+// Its actions differ from Act's by float rounding; Load checks them against the file's
+// reference set within kFloat32Tolerance (float32_problem()). The trainer acts in double only.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +29,23 @@
 #include "policies/mlp.h"
 
 namespace sa::policies {
+
+/// The arithmetic of a policy's deterministic action. float64 is the default everywhere (eval,
+/// run, the trainer's evaluation): it is the trainer's own arithmetic, bit for bit.
+enum class Precision { kFloat64, kFloat32 };
+
+/// "float64" / "float32"; ParsePrecision returns false for any other name.
+std::string PrecisionName(Precision p);
+bool ParsePrecision(const std::string& name, Precision* p);
+
+/// How far the float32 path may be from the reference: |ActFloat32 - reference| <= kFloat32Tolerance
+/// (1 + |reference|) per component, on the actor output and on the action. Why 1e-4: a float dot
+/// product of n terms errs by at most about n 2^-24 sum|w x| (n = 65: 3.9e-6 of sum|w x|); the
+/// largest deviation measured is 7.4e-7 (the committed policies' reference sets: PR-PR 7.4e-7,
+/// RV-RV 9.6e-8, PC1-PC1 2.6e-7; random 64-64 and 256-256 networks: 3e-7 to 7e-7), so 1e-4
+/// leaves two orders of magnitude for other networks while still catching a wrong kernel or a
+/// network float cannot carry; 1e-4 of a normalised action is 0.5 um of a 5 mm step.
+constexpr double kFloat32Tolerance = 1e-4;
 
 /// Frozen observation normalisation (SB3 VecNormalize's formula, see the top of this file).
 struct ObsNormalization {
@@ -90,6 +115,8 @@ class PolicyWorkspace {
   friend class Policy;
   MlpWorkspace mlp_;
   std::vector<double> obs_n_, mu_, noise_;
+  MlpWorkspaceF32 mlp_f32_;  // the float32 path
+  std::vector<float> obs_f32_, mu_f32_;
 };
 
 /// An immutable policy. Thread-safe: all methods are const; each thread brings its workspace.
@@ -111,6 +138,8 @@ class Policy {
   const std::string& skill() const { return data_.skill; }
   const std::string& source() const { return source_; }
   const PolicyData& data() const { return data_; }
+  /// The actor rounded to float once at load: what the float32 path runs.
+  const MlpF32& actor_float32() const { return actor_f32_; }
 
   /// Deterministic action: `obs` has obs_dim values, `action` receives act_dim values.
   /// No heap allocation. A NaN observation gives NaN actions (validate inputs upstream).
@@ -127,20 +156,52 @@ class Policy {
     ActWithNoise(obs, ws.noise_.data(), ws, action);
   }
 
+  /// The float32 path (top of this file): the deterministic action through the float32 kernel.
+  /// No heap allocation. Use it only where float32_problem() is empty.
+  void ActFloat32(const double* obs, PolicyWorkspace& ws, double* action) const;
+  /// The float32 path's actor output mu (before scaling and clipping).
+  void ActorOutputFloat32(const double* obs, PolicyWorkspace& ws, double* mu) const;
+  /// Act (kFloat64) or ActFloat32 (kFloat32).
+  void Act(Precision p, const double* obs, PolicyWorkspace& ws, double* action) const {
+    if (p == Precision::kFloat32)
+      ActFloat32(obs, ws, action);
+    else
+      Act(obs, ws, action);
+  }
+
   /// Recomputes the reference set and throws InputError if any value differs from the stored one
-  /// by more than 1e-9 * (1 + |stored|). Called by Load and FromData.
+  /// by more than 1e-9 * (1 + |stored|). Then measures the float32 path on it: see
+  /// float32_problem(). Called by Load and FromData.
   void VerifyReference() const;
+
+  /// Empty if the float32 path reproduces the reference set within kFloat32Tolerance (or there is
+  /// no reference set), else what it got wrong, naming the file, dataset, row and component.
+  /// A policy that fails here still loads: its float64 path is verified; selecting float32 for
+  /// it (PolicyController) is refused with this message.
+  const std::string& float32_problem() const { return float32_problem_; }
+  /// The float32 path's largest deviation from the reference set, max |f32 - ref| / (1 + |ref|)
+  /// over rows and components of the actor output and the action (0 without a reference set).
+  double float32_max_deviation() const { return float32_max_deviation_; }
 
  private:
   Policy(PolicyData data, std::string source);
   void Normalize(const double* obs, double* z) const;
+  void NormalizeFloat32(const double* obs, float* z) const;
   void Finish(const double* mu, double* action) const;
+  void VerifyFloat32() const;
 
   PolicyData data_;
   std::string source_;
   std::vector<double> obs_std_;  // sqrt(var + eps)
   std::vector<double> act_std_;  // exp(log_std)
   bool affine_ = false;          // some scale != 1 or offset != 0
+  // The float32 path, converted once.
+  MlpF32 actor_f32_;
+  std::vector<float> obs_mean_f32_, obs_inv_std_f32_;  // mean, 1 / sqrt(var + eps)
+  float obs_clip_f32_ = 0;
+  // Set by VerifyReference (const: part of loading, before the policy is shared).
+  mutable std::string float32_problem_;
+  mutable double float32_max_deviation_ = 0;
 };
 
 }  // namespace sa::policies
