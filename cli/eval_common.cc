@@ -31,23 +31,36 @@ void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, con
                        "' but env " + cfg.file + " observes '" + spec.obs_names[i] + "' there");
 }
 
+policies::Precision ParsePrecisionFlag(const std::string& value) {
+  policies::Precision p;
+  if (!policies::ParsePrecision(value, &p))
+    throw InputError("--precision: '" + value + "' is not a precision (choose float64 or float32)");
+  return p;
+}
+
 std::unique_ptr<policies::Controller> MakeController(const envs::EnvConfig& cfg,
                                                  const std::string& baseline,
                                                  const std::string& checkpoint,
-                                                 const std::string& policy) {
+                                                 const std::string& policy,
+                                                 policies::Precision precision) {
   if (!checkpoint.empty() && !policy.empty())
     throw InputError("--checkpoint and --policy: give one of them");
   if (!checkpoint.empty() || !policy.empty()) {
     // A checkpoint runs as the policy file it would export to: one runtime controller.
     auto c = checkpoint.empty()
-                 ? policies::LoadPolicyController(policy)
-                 : std::make_unique<policies::PolicyController>(policies::Policy::FromData(
-                       exporter::LoadCheckpointAsPolicyData(checkpoint), checkpoint));
+                 ? policies::LoadPolicyController(policy, precision)
+                 : std::make_unique<policies::PolicyController>(
+                       policies::Policy::FromData(exporter::LoadCheckpointAsPolicyData(checkpoint),
+                                                  checkpoint),
+                       precision);
     const std::string& file = checkpoint.empty() ? policy : checkpoint;
     CheckPolicyFitsEnv(cfg, file, c->policy().skill(), c->policy().obs_dim(),
                        c->policy().act_dim(), c->policy().data().obs_names);
     return c;
   }
+  if (precision != policies::Precision::kFloat64)
+    throw InputError("--precision " + policies::PrecisionName(precision) +
+                     ": only a trained policy (--policy or --checkpoint) has a float32 path");
   return envs::MakeBaseline(baseline, cfg);
 }
 

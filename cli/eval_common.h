@@ -9,14 +9,18 @@
 #include "envs/env_config.h"
 #include "envs/evaluate.h"
 #include "policies/controller.h"
+#include "policies/policy.h"
 
 namespace sa::cli {
 
-/// A baseline by name, or (when given) a trained policy from a checkpoint / policy file.
-std::unique_ptr<policies::Controller> MakeController(const envs::EnvConfig& cfg,
-                                                 const std::string& baseline,
-                                                 const std::string& checkpoint,
-                                                 const std::string& policy);
+/// A baseline by name, or (when given) a trained policy from a checkpoint / policy file acting
+/// in `precision` (float32 needs a policy: InputError for a baseline).
+std::unique_ptr<policies::Controller> MakeController(
+    const envs::EnvConfig& cfg, const std::string& baseline, const std::string& checkpoint,
+    const std::string& policy, policies::Precision precision = policies::Precision::kFloat64);
+
+/// The value of `--precision` (float64 or float32); InputError (exit 2) naming the flag otherwise.
+policies::Precision ParsePrecisionFlag(const std::string& value);
 
 /// InputError naming `file` unless a policy for (skill, obs_dim, act_dim) fits the env config
 /// and, where the policy names its inputs, they are the env's observation components (e.g. the

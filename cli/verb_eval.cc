@@ -17,6 +17,7 @@ struct EvalArgs {
   std::string env;
   std::string controller = "classical";
   std::string checkpoint, policy;
+  std::string precision = "float64";
   int episodes = 500;
   uint64_t seed = 12345;
   int threads = 2;
@@ -29,12 +30,13 @@ struct EvalArgs {
 void RunEval(const EvalArgs& a) {
   if (a.episodes < 1) throw InputError("--episodes: must be at least 1");
   if (a.threads < 1) throw InputError("--threads: must be at least 1");
+  const policies::Precision precision = ParsePrecisionFlag(a.precision);
   envs::EnvOverrides overrides;
   for (const std::string& kv : a.set) overrides.Set(kv, "--set");
   envs::EnvConfig cfg = envs::LoadEnvConfig(a.env, a.termination, overrides);
   if (a.error_deg >= 0) cfg.common.fixed_error_deg = a.error_deg;
   std::unique_ptr<policies::Controller> ctrl =
-      MakeController(cfg, a.controller, a.checkpoint, a.policy);
+      MakeController(cfg, a.controller, a.checkpoint, a.policy, precision);
   envs::EvalOptions opt;
   opt.episodes = a.episodes;
   opt.seed = a.seed;
@@ -44,7 +46,11 @@ void RunEval(const EvalArgs& a) {
                static_cast<unsigned long long>(a.seed), a.threads);
   envs::EvalResult res = envs::Evaluate(cfg, *ctrl, opt);
   PrintSummaryTable({res});
-  if (!a.json.empty()) WriteJson(a.json, envs::SummaryJson(res));
+  if (!a.json.empty()) {
+    Json j = envs::SummaryJson(res);
+    if (!a.policy.empty() || !a.checkpoint.empty()) j["precision"] = policies::PrecisionName(precision);
+    WriteJson(a.json, j);
+  }
   if (!a.report.empty()) WriteReport(a.report, a.env, cfg, *ctrl, res, a.threads);
 }
 
@@ -56,6 +62,10 @@ void SetupEval(CLI::App& app) {
                   "Baseline: open-loop, classical or direction-only");
   cmd->add_option("--checkpoint", args->checkpoint, "Trained run folder or checkpoint file");
   cmd->add_option("--policy", args->policy, "Policy file (.h5)");
+  cmd->add_option("--precision", args->precision,
+                  "Arithmetic of the policy's actions: float64 (default: the trainer's, bit for "
+                  "bit) or float32 (the faster runtime path, within 1e-4 of float64; "
+                  "docs/policy-format.md)");
   cmd->add_option("--episodes", args->episodes, "Number of episodes");
   cmd->add_option("--seed", args->seed, "Evaluation seed (episode k is drawn from (seed, k))");
   cmd->add_option("--threads", args->threads, "Worker threads");

@@ -29,6 +29,7 @@ namespace {
 struct RunArgs {
   std::string task, robot;
   std::string agents = "policy";
+  std::string precision = "float64";
   std::string policies_dir, envs_dir;
   int trials = 1;
   int first_trial = 0;
@@ -75,7 +76,8 @@ executor::SkillAgent MakeSkillAgent(const std::string& base, const RunArgs& a) {
     const skills::AgentSpec spec = skills::MakeAgentSpec(s.agent);
     if (spec.obs_names != policy->data().obs_names || spec.act_names != policy->data().act_names)
       throw InputError(path + ": the policy's inputs/outputs differ from its skill agent's");
-    s.controller = std::make_shared<policies::PolicyController>(policy);
+    s.controller =
+        std::make_shared<policies::PolicyController>(policy, ParsePrecisionFlag(a.precision));
   } else {
     s.agent = envs::AgentConfigFrom(env);
     s.controller = std::shared_ptr<const policies::Controller>(envs::MakeBaseline(a.agents, env));
@@ -119,6 +121,8 @@ void Run(const RunArgs& a_in) {
   if (a.threads < 1) throw InputError("--threads: must be at least 1");
   if (a.agents != "policy" && a.agents != "classical" && a.agents != "open-loop")
     throw InputError("--agents: '" + a.agents + "' (choose policy, classical or open-loop)");
+  if (ParsePrecisionFlag(a.precision) != policies::Precision::kFloat64 && a.agents != "policy")
+    throw InputError("--precision " + a.precision + ": only --agents policy has a float32 path");
   if (!(a.error_scale >= 0) || !std::isfinite(a.error_scale))
     throw InputError("--error-scale: must be a finite number >= 0");
   if (!a.video.empty() && !VideoSupported())
@@ -157,12 +161,17 @@ void Run(const RunArgs& a_in) {
     video = std::make_unique<VideoRecorder>(world, vo);
     opt.on_physics_step = video->Hook();
   }
-  std::fprintf(stderr, "run: %s on %s, %s agents, %d trials, seed %lld, %d threads\n",
-               a.task.c_str(), robot->name().c_str(), a.agents.c_str(), a.trials,
-               static_cast<long long>(a.seed), a.threads);
+  const std::string precision = a.agents == "policy" ? " (" + a.precision + ")" : "";
+  std::fprintf(stderr, "run: %s on %s, %s agents%s, %d trials, seed %lld, %d threads\n",
+               a.task.c_str(), robot->name().c_str(), a.agents.c_str(), precision.c_str(),
+               a.trials, static_cast<long long>(a.seed), a.threads);
   const executor::RunResult res = executor::RunTasks(world, model, agents, opt);
   PrintTable(res);
-  if (!a.json.empty()) WriteJson(a.json, executor::RunJson(res));
+  if (!a.json.empty()) {
+    Json j = executor::RunJson(res);
+    if (a.agents == "policy") j["precision"] = a.precision;
+    WriteJson(a.json, j);
+  }
   if (video && !res.trials.empty()) video->Write(res.trials[0]);
   if (!a.report.empty()) {
     RunReportInputs in;
@@ -184,6 +193,9 @@ void SetupRun(CLI::App& app) {
   cmd->add_option("--task", args->task, "Task model (configs/tasks/*.yaml)")->required();
   cmd->add_option("--robot", args->robot, "Robot config (configs/robots/*.yaml)")->required();
   cmd->add_option("--agents", args->agents, "policy (trained, default), classical or open-loop");
+  cmd->add_option("--precision", args->precision,
+                  "Arithmetic of the policies' actions: float64 (default: the trainer's) or "
+                  "float32 (the faster runtime path; docs/policy-format.md)");
   cmd->add_option("--policies", args->policies_dir,
                   "Folder of policy files S.h5 (default: models/policies)");
   cmd->add_option("--envs", args->envs_dir,

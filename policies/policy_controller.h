@@ -29,7 +29,10 @@ class PolicyController : public Controller {
       throw InputError(policy_->float32_problem());
   }
 
-  std::string name() const override { return "policy"; }
+  /// "policy" (float64, as every table and report before the float32 path) or "policy-float32".
+  std::string name() const override {
+    return precision_ == Precision::kFloat32 ? "policy-float32" : "policy";
+  }
   void Act(const double* obs, double* action) override {
     policy_->Act(precision_, obs, ws_, action);
   }

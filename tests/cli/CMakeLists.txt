@@ -16,3 +16,9 @@ add_dependencies(cli_reliability_test skillagent)
 # --json output read back (common/json.h Json::Parse) and the list options' bad-item message.
 sa_test(cli_json_test json_cli_test.cc LIBS sa_common)
 add_dependencies(cli_json_test skillagent)
+
+# --precision float64|float32 (eval, run) and bench policy's two paths through the command line.
+sa_test(cli_precision_test precision_cli_test.cc LIBS sa_common)
+add_dependencies(cli_precision_test skillagent sa_alloc_counter_preload)
+target_compile_definitions(cli_precision_test PRIVATE
+  SA_ALLOC_PRELOAD="$<TARGET_FILE:sa_alloc_counter_preload>")
