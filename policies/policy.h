@@ -42,7 +42,8 @@ bool ParsePrecision(const std::string& name, Precision* p);
 /// (1 + |reference|) per component, on the actor output and on the action. Why 1e-4: a float dot
 /// product of n terms errs by at most about n 2^-24 sum|w x| (n = 65: 3.9e-6 of sum|w x|); the
 /// largest deviation measured is 7.4e-7 (the committed policies' reference sets: PR-PR 7.4e-7,
-/// RV-RV 9.6e-8, PC1-PC1 2.6e-7; random 64-64 and 256-256 networks: 3e-7 to 7e-7), so 1e-4
+/// RV-RV 9.4e-8, PC1-PC1 2.3e-7; random 64-64 to 256-256 networks, 10,000 observations each:
+/// 3e-7 to 5e-7), so 1e-4
 /// leaves two orders of magnitude for other networks while still catching a wrong kernel or a
 /// network float cannot carry; 1e-4 of a normalised action is 0.5 um of a 5 mm step.
 constexpr double kFloat32Tolerance = 1e-4;

@@ -187,7 +187,7 @@ TEST(PolicyFloat32, WithinToleranceOfFloat64OnRandomNetworks) {
       policy->Act(Precision::kFloat32, obs.data(), ws, got.data());
       worst = std::max(worst, Deviation(got.data(), ref.data(), a));
     }
-    // Measured 3e-7 .. 7e-7 on these shapes: float rounding, far inside the tolerance.
+    // Measured below 1e-6 on these shapes: float rounding, far inside the tolerance.
     EXPECT_LT(worst, kFloat32Tolerance / 10) << s.front() << "-...-" << s.back();
     EXPECT_GT(worst, 0.0) << "float32 must differ from float64 somewhere (or it is not float32)";
   }
@@ -231,7 +231,7 @@ TEST(PolicyFloat32, CommittedPoliciesReproduceTheirReferenceSetsWithinTolerance)
     const std::string path = std::string(SA_SOURCE_DIR) + "/models/policies/" + skill + ".h5";
     auto policy = Policy::Load(path);
     EXPECT_EQ(policy->float32_problem(), "") << path;
-    // Measured: 7.4e-7 (PR-PR), 9.6e-8 (RV-RV), 2.6e-7 (PC1-PC1).
+    // Measured: 7.4e-7 (PR-PR), 9.4e-8 (RV-RV), 2.3e-7 (PC1-PC1).
     EXPECT_LT(policy->float32_max_deviation(), kFloat32Tolerance / 10) << path;
     EXPECT_GT(policy->float32_max_deviation(), 0.0) << path;
     // The same by hand, on each row of the reference set.
