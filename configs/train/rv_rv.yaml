@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/rv_rv.yaml
 n_envs: 8
-total_steps: 500000     # 40-44 s on 1 thread (docs/training.md)
+total_steps: 800000     # 500k: seeds 1-3 at 1.09x / 1.27x / 1.16x classical, still improving; 800k: 0.73x / 0.79x / 0.87x (docs/training.md)
 seed: 1
 env_overrides:
   # Beyond the evaluated 15 deg (issue 12): demonstration errors to 22 deg. With the direction cost
