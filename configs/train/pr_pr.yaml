@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pr_pr.yaml
 n_envs: 8
-total_steps: 900000     # 600k: seed 5 stops at 1.35x classical, still improving (docs/training.md)
+total_steps: 1200000    # 900k: seeds 1-3 at 1.04x / 1.14x / 1.03x classical; 1.2M: 1.03x / 0.97x / 0.91x (docs/training.md)
 seed: 1
 env_overrides:
   # Beyond the evaluated ranges (issue 12): errors to 28 deg (1.1x the 25.5 deg a user should
