@@ -8,9 +8,13 @@ env_overrides:
   # Beyond the evaluated 15 deg (issue 12): demonstration errors to 22 deg. With the direction cost
   # the estimate commits to the door, and trained only to 15 deg it held 0.875 at 22.5 deg (40
   # episodes); to 22 deg: 0.925, and the default range's force stays at 1.02x the classical law
-  # (to 28 deg with a hand of x0.5-4: 1.37x, docs/training.md).
+  # (session 6, 500k steps: to 28 deg with a hand of x0.5-4 it was 1.37x, docs/training.md).
   randomisation:
     max_error_deg: 22
+    # A hand coupling from half to four times the 5 kN/m weld (robots differ): with the 800k budget
+    # the default range's force stays at 0.79-0.83x classical (seeds 1-3) and a 4x stiffer hand
+    # holds 1.00 at 1.10-1.21x the classical force (trained on the weld alone: 0.84-0.98, 1.7x).
+    hand_stiffness_scale: [0.5, 4.0]
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
   batch_size: 256         # minibatch
