@@ -10,6 +10,9 @@
 # A finding (crash, sanitizer report, leak, uncaught non-InputError exception, hang over 10 s,
 # out of memory) stops that target, leaves its input in build-fuzz/artifacts/<target>/ and makes
 # the script exit 1. New inputs go to build-fuzz/corpus/<target>/, never into fuzz/corpus/.
+# The hang limit (-timeout=10) is wall-clock time: on an oversubscribed machine, or at a low
+# priority (nice, a niced autogroup), a starved target can report a false timeout; rerun the input
+# alone (build-fuzz/fuzz/<target> INPUT) to tell, and run the benchmark at normal priority.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=-1
