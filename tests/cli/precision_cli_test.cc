@@ -101,8 +101,15 @@ TEST_F(CliPrecision, EvalRunsThePathItNames) {
 
 TEST_F(CliPrecision, BenchPolicyTimesBothPathsWithoutAllocating) {
   const std::string json = (dir_ / "bench.json").string();
-  const Result r = Cli("bench policy " + kPolicy + " --calls 2000 --repeats 1 --json " + json,
-                       "LD_PRELOAD=" SA_ALLOC_PRELOAD);
+  std::string env = "LD_PRELOAD=" SA_ALLOC_PRELOAD;
+#if defined(SA_SANITIZED_BUILD)
+  // AddressSanitizer checks that its runtime is the first library; the preloaded counter is built
+  // with it (it counts through ASan's allocator hook) and comes first (as tests/export does).
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  env += std::string(" ASAN_OPTIONS='") + (asan && *asan ? std::string(asan) + ":" : "") +
+         "verify_asan_link_order=0'";
+#endif
+  const Result r = Cli("bench policy " + kPolicy + " --calls 2000 --repeats 1 --json " + json, env);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("float64 Act latency: median"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("float32 Act latency: median"), std::string::npos) << r.out;
