@@ -1,55 +1,18 @@
 // `--json` output read back with sa::Json::Parse (common/json.h), and the list options split by
 // CLI11's delimiter (cli/verb.h AddNumberList): a bad item is refused naming the option and the
 // item. Issue 13, "Libraries over hand-written code".
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "common/json.h"
+#include "tests/cli/cli_fixture.h"
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace sa::cli_test;
 
-const std::string kSrc = SA_SOURCE_DIR;
-const std::string kSkillagent = std::string(SA_BINARY_DIR) + "/cli/skillagent";
-
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class CliJson : public ::testing::Test {
+class CliJson : public CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(SA_BINARY_DIR) / "cli_json" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result Cli(const std::string& args) const {
-    const std::string cmd = "OMP_WAIT_POLICY=passive timeout -s KILL 60 " + kSkillagent + " " +
-                            args + " >" + (dir_ / "out.txt").string() + " 2>" +
-                            (dir_ / "err.txt").string();
-    const int rc = std::system(cmd.c_str());
-    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ReadText(dir_ / "out.txt"),
-            ReadText(dir_ / "err.txt")};
-  }
-  fs::path dir_;
+  CliJson() : CliFixture("cli_json", 60) {}
 };
 
 TEST_F(CliJson, ExportJsonReadsBackWithTheSeedExact) {

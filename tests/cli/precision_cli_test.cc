@@ -1,63 +1,19 @@
 // `--precision float64|float32` through the command line (eval, run) and `bench policy`'s two
 // paths: a bad name or float32 without a policy is exit 2 naming the flag; float32 evaluates
 // through the float32 path and says so; the benchmark times both paths without allocating.
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "common/json.h"
+#include "tests/cli/cli_fixture.h"
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace sa::cli_test;
 
-const std::string kSrc = SA_SOURCE_DIR;
-const std::string kSkillagent = std::string(SA_BINARY_DIR) + "/cli/skillagent";
-
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class CliPrecision : public ::testing::Test {
+class CliPrecision : public CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(SA_BINARY_DIR) / "cli_precision" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result Cli(const std::string& args, const std::string& env = "") const {
-    const std::string cmd = "OMP_WAIT_POLICY=passive " + env + " timeout -s KILL 120 " +
-                            kSkillagent + " " + args + " >" + (dir_ / "out.txt").string() +
-                            " 2>" + (dir_ / "err.txt").string();
-    const int rc = std::system(cmd.c_str());
-    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ReadText(dir_ / "out.txt"),
-            ReadText(dir_ / "err.txt")};
-  }
-  fs::path dir_;
+  CliPrecision() : CliFixture("cli_precision", 120) {}
 };
-
-#define EXPECT_REFUSED(r, part)                                                                 \
-  do {                                                                                          \
-    const Result r_ = (r);                                                                      \
-    EXPECT_EQ(r_.code, 2) << r_.err;                                                            \
-    EXPECT_NE(r_.err.find(part), std::string::npos) << "'" << (part) << "' not in: " << r_.err; \
-  } while (0)
 
 const std::string kEnv = "--env " + kSrc + "/configs/envs/pc1_pc1.yaml";
 const std::string kPolicy = "--policy " + kSrc + "/models/policies/pc1_pc1.h5";
