@@ -14,8 +14,38 @@
 
 namespace sa::cli {
 
-void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, const std::string& skill,
-                        int obs_dim, int act_dim, const std::vector<std::string>& obs_names) {
+namespace {
+
+/// A PC1-PC1 policy trained as a correction to the classical PI acts only with the same PI.
+void CheckResidualBase(const envs::EnvConfig& cfg, const std::string& file,
+                       const std::string& policy_env_yaml) {
+  if (policy_env_yaml.empty()) return;  // a policy file without its env config: nothing to check
+  const skills::AgentConfig trained = skills::ParseAgentConfig(policy_env_yaml, file);
+  const skills::AgentConfig here = envs::AgentConfigFrom(cfg);
+  if (trained.residual_on_pi == here.residual_on_pi &&
+      (!here.residual_on_pi || (trained.pi_kp_m_per_n == here.pi_kp_m_per_n &&
+                                trained.pi_ki_m_per_n == here.pi_ki_m_per_n &&
+                                trained.dn_max_m == here.dn_max_m)))
+    return;
+  auto describe = [](const skills::AgentConfig& a) {
+    if (!a.residual_on_pi) return std::string("action.residual: none");
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "action.residual: classical (kp %g m/N, ki %g m/N, dn_max %g m)",
+                  a.pi_kp_m_per_n, a.pi_ki_m_per_n, a.dn_max_m);
+    return std::string(text);
+  };
+  throw InputError(file + ": policy trained with " + describe(trained) + " but env " + cfg.file +
+                   " has " + describe(here) + ": its actions would mean another d_n");
+}
+
+}  // namespace
+
+void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file,
+                        const policies::Policy& policy) {
+  const std::string& skill = policy.skill();
+  const int obs_dim = policy.obs_dim(), act_dim = policy.act_dim();
+  const std::vector<std::string>& obs_names = policy.data().obs_names;
   const envs::EnvSpec spec = envs::MakeEnvs(cfg, 1)[0]->spec();
   if (skill != spec.name || obs_dim != spec.obs_dim || act_dim != spec.act_dim)
     throw InputError(file + ": policy for " + skill + " (obs " + std::to_string(obs_dim) + ", act " +
@@ -29,6 +59,7 @@ void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, con
     if (obs_names[i] != spec.obs_names[i])
       throw InputError(file + ": policy input " + std::to_string(i) + " is '" + obs_names[i] +
                        "' but env " + cfg.file + " observes '" + spec.obs_names[i] + "' there");
+  CheckResidualBase(cfg, file, policy.data().env_config_yaml);
 }
 
 policies::Precision ParsePrecisionFlag(const std::string& value) {
@@ -54,8 +85,7 @@ std::unique_ptr<policies::Controller> MakeController(const envs::EnvConfig& cfg,
                                                   checkpoint),
                        precision);
     const std::string& file = checkpoint.empty() ? policy : checkpoint;
-    CheckPolicyFitsEnv(cfg, file, c->policy().skill(), c->policy().obs_dim(),
-                       c->policy().act_dim(), c->policy().data().obs_names);
+    CheckPolicyFitsEnv(cfg, file, c->policy());
     return c;
   }
   if (precision != policies::Precision::kFloat64)

@@ -22,11 +22,12 @@ std::unique_ptr<policies::Controller> MakeController(
 /// The value of `--precision` (float64 or float32); InputError (exit 2) naming the flag otherwise.
 policies::Precision ParsePrecisionFlag(const std::string& value);
 
-/// InputError naming `file` unless a policy for (skill, obs_dim, act_dim) fits the env config
-/// and, where the policy names its inputs, they are the env's observation components (e.g. the
-/// same observation.history_steps).
-void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file, const std::string& skill,
-                        int obs_dim, int act_dim, const std::vector<std::string>& obs_names);
+/// InputError naming `file` unless the policy (skill, obs_dim, act_dim) fits the env config,
+/// where the policy names its inputs they are the env's observation components (e.g. the same
+/// observation.history_steps), and its action means what the env's does (PC1-PC1: a correction
+/// to the same classical PI, action.residual, or not).
+void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file,
+                        const policies::Policy& policy);
 
 /// One row per result: controller, success rate, forces and the env's specific metrics.
 void PrintSummaryTable(const std::vector<envs::EvalResult>& results);

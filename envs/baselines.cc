@@ -65,31 +65,33 @@ class Admittance : public Controller {
   double dc_max_, yield_max_;
 };
 
-/// PI force control on the PC1-PC1 observation [n, d, dfhat, f_desk]: e = F-u - f_c is the
-/// force error's component along the observed normal; d_n = kp e + ki sum(e).
+/// PI force control on the PC1-PC1 observation [n, d, dfhat, f_desk] (skills::WipePi): e = F-u
+/// - f_c is the force error's component along the observed normal; d_n = kp e + ki sum(e).
+/// In a residual env (action.residual: classical) the agent adds the same PI to the action, so
+/// every baseline acts as a correction to it: the classical law is the zero correction, and
+/// open-loop (d_n = 0) cancels the PI's d_n.
 class ForcePi : public Controller {
  public:
-  explicit ForcePi(const EnvConfig& cfg)
-      : kp_(cfg.classical.kp_m_per_n),
-        ki_(cfg.classical.ki_m_per_n),
+  /// `classical` false: open-loop (d_n = 0) in a residual env.
+  ForcePi(const EnvConfig& cfg, bool classical)
+      : classical_(classical),
+        residual_env_(cfg.pc1.residual_on_classical),
         f_step_(cfg.common.f_step_n),
-        dn_max_(cfg.pc1.dn_max_m) {}
-  std::string name() const override { return "classical"; }
-  void Reset() override { integral_ = 0; }
+        pi_{cfg.classical.kp_m_per_n, cfg.classical.ki_m_per_n, cfg.pc1.dn_max_m, 0} {}
+  std::string name() const override { return classical_ ? "classical" : "open-loop"; }
+  void Reset() override { pi_.integral_n = 0; }
   void Act(const double* obs, double* action) override {
-    const Vec3 n(obs[0], obs[1], obs[2]);
-    const double e = EstimatedForce(obs + 6, obs[9], f_step_).dot(n);
-    integral_ += e;
-    const double dn = kp_ * e + ki_ * integral_;
-    action[0] = std::clamp(dn / dn_max_, -1.0, 1.0);
-    // Anti-windup: do not integrate further while the action saturates.
-    if (std::fabs(dn) > dn_max_) integral_ -= e;
+    const double dn = pi_.Step(skills::ObservedNormalError(f_step_, obs));
+    const double total = classical_ ? dn : 0.0;
+    const double base = residual_env_ ? dn : 0.0;
+    action[0] = std::clamp((total - base) / pi_.dn_max_m, -1.0, 1.0);
   }
   std::unique_ptr<Controller> Clone() const override { return std::make_unique<ForcePi>(*this); }
 
  private:
-  double kp_, ki_, f_step_, dn_max_;
-  double integral_ = 0;
+  bool classical_, residual_env_;
+  double f_step_;
+  skills::WipePi pi_;
 };
 
 }  // namespace
@@ -98,9 +100,12 @@ std::unique_ptr<Controller> MakeBaseline(const std::string& name, const EnvConfi
   const std::string skill = skills::Name(cfg.common.skill);
   const bool pc1 = cfg.common.skill == skills::ContactSkill::kPc1Pc1;
   const int act_dim = pc1 ? 1 : (cfg.direction.direction_only ? 3 : 6);
-  if (name == "open-loop") return std::make_unique<OpenLoop>(act_dim);
+  if (name == "open-loop") {
+    if (pc1 && cfg.pc1.residual_on_classical) return std::make_unique<ForcePi>(cfg, false);
+    return std::make_unique<OpenLoop>(act_dim);
+  }
   if (name == "classical") {
-    if (pc1) return std::make_unique<ForcePi>(cfg);
+    if (pc1) return std::make_unique<ForcePi>(cfg, true);
     return std::make_unique<Admittance>(cfg, /*use_yield=*/true);
   }
   if (name == "direction-only" && !pc1) return std::make_unique<Admittance>(cfg, /*use_yield=*/false);

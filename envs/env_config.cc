@@ -154,6 +154,7 @@ void Fields(F& f, EnvConfig& c) {
   f.Section("action", [&] {
     if (pc1) {
       f.Num("dn_max_m", c.pc1.dn_max_m, 1e-6, 0.05);
+      f.Flag("residual", c.pc1.residual_on_classical, "none", "classical");
     } else {
       f.Flag("mode", c.direction.direction_only, "direction_and_yield", "direction_only");
       f.Num("dc_max", c.direction.dc_max, 1e-6, 1);
@@ -296,6 +297,11 @@ skills::AgentConfig AgentConfigFrom(const EnvConfig& c) {
     a.dn_max_m = c.pc1.dn_max_m;
     a.f_max = c.pc1.f_max;
     a.error_integral = c.common.error_integral;
+    a.residual_on_pi = c.pc1.residual_on_classical;
+    if (a.residual_on_pi) {
+      a.pi_kp_m_per_n = c.classical.kp_m_per_n;
+      a.pi_ki_m_per_n = c.classical.ki_m_per_n;
+    }
   } else {
     a.direction_only = c.direction.direction_only;
     a.dc_max = c.direction.dc_max;

@@ -109,6 +109,9 @@ struct Pc1Pc1Config {
   // at a stiff contact costs the force error little per step but breaks F-u = f_c all wipe long;
   // the rate cost makes the cycle's swings cost. 0: off.
   double action_rate_cost = 0;
+  // `action.residual: classical`: the action is a correction to the classical PI's d_n
+  // (skills::AgentConfig::residual_on_pi); the baselines then act as corrections too.
+  bool residual_on_classical = false;
 };
 
 /// The classical baselines' gains (tuned by `skillagent tune`, stored with the search result).

@@ -22,14 +22,6 @@ int SceneObsDim(const AgentConfig& cfg) {
   return kWipeObsDim + (cfg.error_integral ? 1 : 0);
 }
 
-/// The normal force error F-u - f_c as the wipe's observation shows it (unit df and whole f_step
-/// bins, the bin's centre): what a PI law on the observation integrates (envs/baselines.cc).
-double ObservedNormalError(const AgentConfig& cfg, const AgentState& s, const double* obs) {
-  const Vector3d u(obs[6], obs[7], obs[8]);
-  if (u.squaredNorm() < 0.5) return 0;
-  return u.dot(s.n) * (obs[9] + 0.5) * cfg.f_step_n;
-}
-
 int ActDim(const AgentConfig& cfg) {
   if (cfg.skill == ContactSkill::kPc1Pc1) return 1;
   return cfg.direction_only ? 3 : 6;
@@ -65,6 +57,19 @@ void AppendHistory(const AgentState& s, double* obs) {
 }
 
 }  // namespace
+
+double WipePi::Step(double e_n) {
+  integral_n += e_n;
+  const double dn = kp_m_per_n * e_n + ki_m_per_n * integral_n;
+  if (std::fabs(dn) > dn_max_m) integral_n -= e_n;
+  return std::clamp(dn, -dn_max_m, dn_max_m);
+}
+
+double ObservedNormalError(double f_step_n, const double* obs) {
+  const Vector3d u(obs[6], obs[7], obs[8]);
+  if (u.squaredNorm() < 0.5) return 0;
+  return u.dot(Vector3d(obs[0], obs[1], obs[2])) * (obs[9] + 0.5) * f_step_n;
+}
 
 const char* Name(ContactSkill skill) {
   switch (skill) {
@@ -114,6 +119,12 @@ AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::stri
     c.target_force_n = th.PositiveDouble("target_force_n", c.target_force_n);
     c.f_max = th.Int32("f_max", c.f_max, 1, 10000);
     c.error_integral = obs.Bool("error_integral", c.error_integral);
+    c.residual_on_pi = act.Choice("residual", "none", {"none", "classical"}) == "classical";
+    if (c.residual_on_pi) {
+      ConfigReader cl = r.Child("classical");
+      c.pi_kp_m_per_n = cl.Double("kp_m_per_n", c.pi_kp_m_per_n, 0, 0.01);
+      c.pi_ki_m_per_n = cl.Double("ki_m_per_n", c.pi_ki_m_per_n, 0, 0.01);
+    }
   } else {
     c.direction_only = act.Choice("mode", "direction_and_yield",
                                   {"direction_and_yield", "direction_only"}) == "direction_only";
@@ -161,6 +172,7 @@ void BeginEpisode(const AgentConfig& cfg, const Vector3d& p_start, const Quatern
   s->wipe = cfg.skill == ContactSkill::kPc1Pc1;
   s->scene_obs_dim = SceneObsDim(cfg);
   s->err_sum = 0;
+  s->pi = WipePi{cfg.pi_kp_m_per_n, cfg.pi_ki_m_per_n, cfg.dn_max_m, 0};
   s->act_dim = ActDim(cfg);
   s->t = 0;
   s->c = demo.direction;
@@ -190,7 +202,10 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
   const double len = m.step_m;
   if (s->wipe) {
     // PC1-PC1: the tangent step along d plus the policy's d_n along the observed normal.
-    const double dn = a[0] * cfg.dn_max_m;
+    double dn = a[0] * cfg.dn_max_m;
+    if (cfg.residual_on_pi)
+      dn = std::clamp(s->pi.Step(ObservedNormalError(cfg.f_step_n, s->last_obs.data())) + dn,
+                      -cfg.dn_max_m, cfg.dn_max_m);
     m.p_to = s->p_cmd + len * s->d + dn * s->n;
     m.q_to = s->q_cmd;
   } else {
@@ -223,18 +238,20 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
 void Observe(const AgentConfig& cfg, const Vector3d& f, AgentState* s, double* obs) {
   WriteSceneObs(cfg, *s, f, obs);
   if (s->scene_obs_dim > kWipeObsDim) {
-    s->err_sum = std::clamp(s->err_sum + ObservedNormalError(cfg, *s, obs), -kMaxErrorSum,
+    s->err_sum = std::clamp(s->err_sum + ObservedNormalError(cfg.f_step_n, obs), -kMaxErrorSum,
                             kMaxErrorSum);
     obs[kWipeObsDim] = s->err_sum;
   }
-  if (s->history.empty()) return;
-  // Newest first: shift the entries back by one and put (o_t, a_t) in front.
-  const int entry = s->scene_obs_dim + s->act_dim;
-  std::copy_backward(s->history.begin(), s->history.end() - entry, s->history.end());
-  std::copy(s->last_obs.begin(), s->last_obs.end(), s->history.begin());
-  std::copy(s->last_action.begin(), s->last_action.end(), s->history.begin() + s->scene_obs_dim);
+  if (!s->history.empty()) {
+    // Newest first: shift the entries back by one and put (o_t, a_t) in front.
+    const int entry = s->scene_obs_dim + s->act_dim;
+    std::copy_backward(s->history.begin(), s->history.end() - entry, s->history.end());
+    std::copy(s->last_obs.begin(), s->last_obs.end(), s->history.begin());
+    std::copy(s->last_action.begin(), s->last_action.end(), s->history.begin() + s->scene_obs_dim);
+  }
+  // o_{t+1}: the next history entry's observation and the residual PI's input.
   std::copy(obs, obs + s->scene_obs_dim, s->last_obs.begin());
-  AppendHistory(*s, obs);
+  if (!s->history.empty()) AppendHistory(*s, obs);
 }
 
 double WipeForceErrorSteps(const AgentConfig& cfg, const AgentState& s, const Vector3d& f) {

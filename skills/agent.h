@@ -67,6 +67,11 @@ struct AgentConfig {
   /// observation shows (the integral a PI law keeps: the policy can learn one, section 4.3's
   /// f_c held without the steady error a memoryless law leaves).
   bool error_integral = false;
+  /// PC1-PC1, `action.residual: classical`: the policy's d_n is a correction added to the
+  /// classical PI law's (WipePi with these gains, on the same observation): residual policy
+  /// learning, so the learned law keeps the PI's integral action where it settles.
+  bool residual_on_pi = false;
+  double pi_kp_m_per_n = 0, pi_ki_m_per_n = 0;
 
   friend bool operator==(const AgentConfig&, const AgentConfig&) = default;
 };
@@ -75,6 +80,21 @@ struct AgentConfig {
 /// a policy file's env_config_yaml); the scene-only keys are ignored. Absent keys keep their
 /// defaults. Throws sa::InputError naming `name` and the key for a bad value.
 AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::string& name);
+
+/// PC1-PC1's classical force law (section 4.3: f_c held by force control on d_n), the
+/// "classical" baseline's and a residual policy's base: d_n = kp e + ki sum(e) for the normal
+/// force error e the observation shows (ObservedNormalError), clamped to +-dn_max, and the sum
+/// stops while d_n saturates (anti-windup).
+struct WipePi {
+  double kp_m_per_n = 0, ki_m_per_n = 0, dn_max_m = 0.003;
+  double integral_n = 0;  ///< sum(e), reset per episode
+  /// One control step: integrates e (N) and returns the clamped d_n (m).
+  double Step(double e_n);
+};
+
+/// The normal force error F-u - f_c a PC1-PC1 observation [n, d, df/|df|, f_desk, ...] encodes:
+/// (df/|df|).n (f_desk + 1/2) f_step, 0 when df is below the noise floor (zero unit vector).
+double ObservedNormalError(double f_step_n, const double* obs);
 
 /// The agent's observation and action spaces, as the training env declares them.
 struct AgentSpec {
@@ -104,10 +124,11 @@ struct AgentState {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();  ///< PC1-PC1: observed normal
   Eigen::Vector3d d = Eigen::Vector3d::Zero();  ///< PC1-PC1: wipe direction
   double err_sum = 0;            ///< PC1-PC1 with error_integral: sum of the observed F-u - f_c, N
+  WipePi pi;                     ///< PC1-PC1 with residual_on_pi: the base law's state
   Eigen::Vector3d p_cmd = Eigen::Vector3d::Zero();             ///< commanded hand position
   Eigen::Quaterniond q_cmd = Eigen::Quaterniond::Identity();  ///< commanded hand orientation
   std::vector<double> history;      ///< history_steps x (scene obs, clipped action), newest first
-  std::vector<double> last_obs;     ///< o_t: the next history entry's observation
+  std::vector<double> last_obs;     ///< o_t: the next history entry's observation; the PI's input
   std::vector<double> last_action;  ///< clipped a_t: the next history entry's action
 };
 
@@ -135,7 +156,8 @@ void BeginEpisode(const AgentConfig& cfg, const Eigen::Vector3d& p_start,
 ///   hand steps StepLength along c_{t+1} plus the yield yield_max_m a[3:6] projected orthogonal
 ///   to c_{t+1}, its norm clamped to the step; with turn_hand (RV-RV) the hand turns by
 ///   FromTwoVectors(c_t, c_{t+1}) about the grasp centre (section 4.3).
-/// - PC1-PC1: the hand steps StepLength along d plus dn_max_m a[0] along n.
+/// - PC1-PC1: the hand steps StepLength along d plus dn_max_m a[0] along n; with residual_on_pi
+///   plus the PI's d_n on the current observation, the sum clamped to +-dn_max_m.
 AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState* state);
 
 /// The observation after a decoded step, from the step-mean force the environment exerts on

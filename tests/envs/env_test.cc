@@ -169,6 +169,39 @@ TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
   }
 }
 
+// In a residual wipe env (action.residual: classical) the baselines act as corrections to the PI
+// the agent adds: the classical law and open loop give the plain env's episodes exactly.
+TEST(Baselines, AreTheSameLawsInAResidualWipeEnv) {
+  const EnvConfig plain = LoadEnvConfig(Config("pc1_pc1.yaml"));
+  EnvConfig residual = plain;
+  residual.pc1.residual_on_classical = !plain.pc1.residual_on_classical;
+  EvalOptions o;
+  o.episodes = 12;
+  o.threads = 2;
+  o.seed = 7;
+  for (const char* name : {"classical", "open-loop"}) {
+    const EvalResult a = Evaluate(plain, *MakeBaseline(name, plain), o);
+    const EvalResult b = Evaluate(residual, *MakeBaseline(name, residual), o);
+    ASSERT_EQ(a.episodes.size(), b.episodes.size());
+    for (size_t i = 0; i < a.episodes.size(); ++i) {
+      EXPECT_DOUBLE_EQ(a.episodes[i].force_rmse_n, b.episodes[i].force_rmse_n) << name << " " << i;
+      EXPECT_EQ(a.episodes[i].success, b.episodes[i].success) << name << " " << i;
+    }
+  }
+  // A zero correction is not open loop in a residual env: it is the PI.
+  struct Zero : policies::Controller {
+    std::string name() const override { return "zero"; }
+    void Act(const double*, double* action) override { action[0] = 0; }
+    std::unique_ptr<policies::Controller> Clone() const override {
+      return std::make_unique<Zero>();
+    }
+  };
+  const EvalResult pi = Evaluate(plain, *MakeBaseline("classical", plain), o);
+  const EvalResult zero = Evaluate(residual, Zero(), o);
+  for (size_t i = 0; i < pi.episodes.size(); ++i)
+    EXPECT_DOUBLE_EQ(pi.episodes[i].force_rmse_n, zero.episodes[i].force_rmse_n) << i;
+}
+
 // Penalties come from the episode's forces: the direction-only law on PR-PR overshoots and
 // reports F-t/F-u > delta-collision as its reason.
 TEST(Baselines, DirectionOnlyFailuresNameThePenalty) {

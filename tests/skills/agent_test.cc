@@ -152,6 +152,43 @@ TEST(Agent, WipeStepsAlongDAndPressesAlongN) {
   EXPECT_TRUE(m.q_to.isApprox(Quaterniond::Identity()));
 }
 
+// A residual wipe agent adds the PI's d_n on the current observation to the policy's:
+// d_n = kp e + ki sum(e) + dn_max a, clamped to dn_max, with the PI's sum frozen while it saturates.
+TEST(Agent, ResidualWipeAddsThePiLawToThePolicysCorrection) {
+  AgentConfig cfg = Wipe();
+  cfg.residual_on_pi = true;
+  cfg.pi_kp_m_per_n = 2e-4;
+  cfg.pi_ki_m_per_n = 2e-5;
+  Demonstration demo;
+  demo.normal = Vector3d::UnitZ();
+  demo.wipe_direction = Vector3d::UnitX();
+  AgentState s;
+  const std::vector<double> first = Begin(cfg, demo, &s);
+  // At rest: df = -f_c n, 10 bins, so the observed normal error is -(10 + 1/2) N.
+  EXPECT_DOUBLE_EQ(ObservedNormalError(cfg.f_step_n, first.data()), -10.5);
+  const double a[1] = {0.25};
+  AgentMove m = DecodeAction(cfg, a, &s);
+  // e < 0 (too little force): the PI moves the hand along -n, into the surface.
+  const double pi1 = 2e-4 * -10.5 + 2e-5 * -10.5;
+  EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), pi1 + 0.25 * 0.003, 1e-15);
+  std::vector<double> obs(10);
+  Observe(cfg, Vector3d(0, 0, 12.3), &s, obs.data());  // 2 bins above f_c: e = +2.5 N
+  m = DecodeAction(cfg, a, &s);
+  const double pi2 = 2e-4 * 2.5 + 2e-5 * (-10.5 + 2.5);
+  EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), pi2 + 0.25 * 0.003, 1e-15);
+  // A large error saturates the PI at dn_max and the sum is not taken; the total is clamped too.
+  Observe(cfg, Vector3d(0, 0, 100), &s, obs.data());
+  const double one[1] = {1};
+  m = DecodeAction(cfg, one, &s);
+  EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), 0.003, 1e-15);
+  EXPECT_DOUBLE_EQ(s.pi.integral_n, -10.5 + 2.5);
+  // Without the residual, the same action is the policy's alone.
+  AgentState plain;
+  Begin(Wipe(), demo, &plain);
+  m = DecodeAction(Wipe(), a, &plain);
+  EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), 0.25 * 0.003, 1e-15);
+}
+
 TEST(Agent, ObservesUnitForceWithNoiseFloorAndMagnitudeBins) {
   const AgentConfig cfg = Direction();
   AgentState s;
