@@ -22,3 +22,7 @@ sa_test(cli_precision_test precision_cli_test.cc LIBS sa_common)
 add_dependencies(cli_precision_test skillagent sa_alloc_counter_preload)
 target_compile_definitions(cli_precision_test PRIVATE
   SA_ALLOC_PRELOAD="$<TARGET_FILE:sa_alloc_counter_preload>")
+
+# A PC1-PC1 policy is evaluated only where its action (action.residual) means the same.
+sa_test(cli_residual_test residual_cli_test.cc LIBS sa_common)
+add_dependencies(cli_residual_test skillagent)
