@@ -117,6 +117,7 @@ void Fields(F& f, EnvConfig& c) {
     f.Positive("f_step_n", m.f_step_n);
     f.Int("history_steps", m.history_steps, 0, 8);
     if (pc1) f.Bool("error_integral", m.error_integral);
+    if (pc1) f.Bool("normal_error", m.normal_error);
   });
   f.Section("randomisation", [&] {
     f.Num("max_error_deg", m.max_error_deg, 0, 90);
@@ -148,7 +149,7 @@ void Fields(F& f, EnvConfig& c) {
     } else {
       f.Positive("target_force_n", c.pc1.target_force_n);
       f.Int("f_max", c.pc1.f_max, 1, 10000);
-      f.Choice("reward_force_error", c.pc1.reward_force_error, {"normal", "normal_floor", "paper"});
+      f.Choice("reward_force_error", c.pc1.reward_force_error, {"normal", "normal_floor", "paper", "true_normal"});
     }
   });
   f.Section("action", [&] {
@@ -297,6 +298,7 @@ skills::AgentConfig AgentConfigFrom(const EnvConfig& c) {
     a.dn_max_m = c.pc1.dn_max_m;
     a.f_max = c.pc1.f_max;
     a.error_integral = c.common.error_integral;
+    a.normal_error = c.common.normal_error;
     a.residual_on_pi = c.pc1.residual_on_classical;
     if (a.residual_on_pi) {
       a.pi_kp_m_per_n = c.classical.kp_m_per_n;

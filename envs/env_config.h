@@ -45,6 +45,7 @@ struct CommonConfig {
   // form rates and sums (a PI law in velocity form needs one step). 0: the paper's observation.
   int history_steps = 0;
   bool error_integral = false;  // PC1-PC1: append the observed normal error's running sum
+  bool normal_error = false;    // PC1-PC1: and then the observed normal error itself
   // Demonstration error: the observed direction is the true one tilted by an angle drawn
   // uniformly in [0, max_error_deg] about a random perpendicular axis.
   double max_error_deg = 15;
@@ -100,7 +101,9 @@ struct Pc1Pc1Config {
   // The force error the reward and the f_max test measure: "normal_floor" floor(|F-u - f_c| /
   // f_step), the paper's f_desk of the force its text says the skill controls (section 4.3);
   // "normal" the same without the floor; "paper" the printed floor(|df| / f_step), which also
-  // counts df's tangential part (sliding friction, the observed normal's error): off f_c.
+  // counts df's tangential part (sliding friction, the observed normal's error): off f_c;
+  // "true_normal" |F.n_true - f_c| / f_step, privileged: the force along the real surface normal
+  // (the metrics' force), where F-u is measured along the demonstrated normal, off by its error.
   std::string reward_force_error = "normal_floor";
   Range surface_tilt_deg{0, 10};
   Range initial_force_n{1, 4};  // pre-state PC1: already in contact

@@ -14,6 +14,7 @@ Pc1Pc1Env::Pc1Pc1Env(const EnvConfig& cfg, const std::shared_ptr<const mjModel>&
   const std::string& kind = cfg.pc1.reward_force_error;  // validated by the config reader
   reward_error_ = kind == "paper"          ? RewardError::kPaper
                   : kind == "normal_floor" ? RewardError::kNormalFloor
+                  : kind == "true_normal"  ? RewardError::kTrueNormal
                                            : RewardError::kNormal;
 }
 
@@ -56,7 +57,10 @@ void Pc1Pc1Env::Reset(uint64_t episode_seed, double* obs) {
 double Pc1Pc1Env::RewardForceErrorSteps(const Vec3& f) const {
   if (reward_error_ == RewardError::kPaper)
     return skills::WipeForceErrorSteps(agent_cfg_, agent_, f);
-  const double e = std::fabs(f.dot(agent_.n) - cfg_.pc1.target_force_n) / cfg_.common.f_step_n;
+  // true_normal: privileged (the policy never observes n_true, as a robot would not): the force
+  // the skill must hold is normal to the real surface, the one the metrics measure.
+  const Vec3& n = reward_error_ == RewardError::kTrueNormal ? n_true_ : agent_.n;
+  const double e = std::fabs(f.dot(n) - cfg_.pc1.target_force_n) / cfg_.common.f_step_n;
   return reward_error_ == RewardError::kNormalFloor ? std::floor(e) : e;
 }
 

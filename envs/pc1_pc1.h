@@ -26,7 +26,7 @@ class Pc1Pc1Env : public ContactEnv {
   double RewardForceErrorSteps(const Vec3& f) const;
 
   // reward_force_error, decoded once at construction (not a string compare per step).
-  enum class RewardError { kNormal, kNormalFloor, kPaper };
+  enum class RewardError { kNormal, kNormalFloor, kPaper, kTrueNormal };
   RewardError reward_error_;
 
   int surface_body_, board_geom_, pad_geom_;

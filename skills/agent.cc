@@ -19,7 +19,7 @@ constexpr double kMaxErrorSum = 200;    // PC1-PC1's err_sum saturates here, N (
 
 int SceneObsDim(const AgentConfig& cfg) {
   if (cfg.skill != ContactSkill::kPc1Pc1) return kDirectionObsDim;
-  return kWipeObsDim + (cfg.error_integral ? 1 : 0);
+  return kWipeObsDim + (cfg.error_integral ? 1 : 0) + (cfg.normal_error ? 1 : 0);
 }
 
 int ActDim(const AgentConfig& cfg) {
@@ -50,6 +50,14 @@ void WriteSceneObs(const AgentConfig& cfg, const AgentState& s, const Vector3d& 
   const Vector3d df = f - cfg.target_force_n * s.n;
   EncodeForce(cfg, df, obs + 6);
   obs[9] = std::min(WipeForceErrorSteps(cfg, s, f), static_cast<double>(cfg.f_max + 1));
+}
+
+/// PC1-PC1's values derived from the paper's ten, after them: err_sum (error_integral), then e_n
+/// (normal_error), the normal error the ten encode.
+void WriteWipeExtras(const AgentConfig& cfg, const AgentState& s, double* obs) {
+  int i = kWipeObsDim;
+  if (cfg.error_integral) obs[i++] = s.err_sum;
+  if (cfg.normal_error) obs[i++] = ObservedNormalError(cfg.f_step_n, obs);
 }
 
 void AppendHistory(const AgentState& s, double* obs) {
@@ -119,6 +127,7 @@ AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::stri
     c.target_force_n = th.PositiveDouble("target_force_n", c.target_force_n);
     c.f_max = th.Int32("f_max", c.f_max, 1, 10000);
     c.error_integral = obs.Bool("error_integral", c.error_integral);
+    c.normal_error = obs.Bool("normal_error", c.normal_error);
     c.residual_on_pi = act.Choice("residual", "none", {"none", "classical"}) == "classical";
     if (c.residual_on_pi) {
       ConfigReader cl = r.Child("classical");
@@ -142,6 +151,7 @@ AgentSpec MakeAgentSpec(const AgentConfig& cfg) {
   if (cfg.skill == ContactSkill::kPc1Pc1) {
     obs = {"n_x", "n_y", "n_z", "d_x", "d_y", "d_z", "dfhat_x", "dfhat_y", "dfhat_z", "f_desk"};
     if (cfg.error_integral) obs.push_back("err_sum");
+    if (cfg.normal_error) obs.push_back("e_n");
     spec.act_names = {"d_n"};
   } else {
     obs = {"c_x", "c_y", "c_z", "fhat_x", "fhat_y", "fhat_z", "f_desc"};
@@ -184,7 +194,7 @@ void BeginEpisode(const AgentConfig& cfg, const Vector3d& p_start, const Quatern
   s->history.assign(static_cast<size_t>(cfg.history_steps) * entry, 0.0);
   s->last_action.assign(s->act_dim, 0.0);
   WriteSceneObs(cfg, *s, Vector3d::Zero(), obs);
-  if (s->scene_obs_dim > kWipeObsDim) obs[kWipeObsDim] = 0;
+  if (s->wipe) WriteWipeExtras(cfg, *s, obs);
   // Before the first step the history holds the first observation with zero actions (at rest).
   for (size_t e = 0; e < s->history.size(); e += entry)
     std::copy(obs, obs + s->scene_obs_dim, s->history.begin() + e);
@@ -237,11 +247,10 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
 
 void Observe(const AgentConfig& cfg, const Vector3d& f, AgentState* s, double* obs) {
   WriteSceneObs(cfg, *s, f, obs);
-  if (s->scene_obs_dim > kWipeObsDim) {
+  if (s->wipe && cfg.error_integral)
     s->err_sum = std::clamp(s->err_sum + ObservedNormalError(cfg.f_step_n, obs), -kMaxErrorSum,
                             kMaxErrorSum);
-    obs[kWipeObsDim] = s->err_sum;
-  }
+  if (s->wipe) WriteWipeExtras(cfg, *s, obs);
   if (!s->history.empty()) {
     // Newest first: shift the entries back by one and put (o_t, a_t) in front.
     const int entry = s->scene_obs_dim + s->act_dim;

@@ -67,6 +67,9 @@ struct AgentConfig {
   /// observation shows (the integral a PI law keeps: the policy can learn one, section 4.3's
   /// f_c held without the steady error a memoryless law leaves).
   bool error_integral = false;
+  /// PC1-PC1: the observation also holds that normal error itself, e_n = (df/|df|).n (f_desk +
+  /// 1/2) f_step (a product of observed values, which a tanh network only approximates).
+  bool normal_error = false;
   /// PC1-PC1, `action.residual: classical`: the policy's d_n is a correction added to the
   /// classical PI law's (WipePi with these gains, on the same observation): residual policy
   /// learning, so the learned law keeps the PI's integral action where it settles.
@@ -167,7 +170,7 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
 /// - PC1-PC1: n (3), d (3), df/|df| (3, df = f - f_c n, zero below the noise floor),
 ///   f_desk = min(floor(|df|/f_step), f_max + 1); with error_integral also err_sum, the sum
 ///   over the episode of the normal error the observation encodes, (df/|df|).n (f_desk + 1/2)
-///   f_step, clipped to +-kMaxErrorSum.
+///   f_step, clipped to +-kMaxErrorSum; with normal_error then that error e_n itself.
 void Observe(const AgentConfig& cfg, const Eigen::Vector3d& f, AgentState* state, double* obs);
 
 /// PC1-PC1's f_desk before saturation: floor(|f - f_c n| / f_step) for the state's normal n.

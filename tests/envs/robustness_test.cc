@@ -168,6 +168,37 @@ TEST(DirectionCost, ChargesTheEstimatesAngleToTheTrueDirection) {
   }
 }
 
+// thresholds.reward_force_error: true_normal charges the force along the real surface normal:
+// with no demonstration error it is the observed-normal reward exactly, with 10 deg it differs;
+// the physics and the observations are the same either way.
+TEST(TrueNormalReward, MeasuresTheForceAlongTheRealNormal) {
+  for (double error_deg : {0.0, 10.0}) {
+    EnvConfig observed = WithOverride("pc1_pc1", {"thresholds.reward_force_error=normal"});
+    EnvConfig real = WithOverride("pc1_pc1", {"thresholds.reward_force_error=true_normal"});
+    observed.common.fixed_error_deg = real.common.fixed_error_deg = error_deg;
+    auto a = MakeEnvs(observed, 1), b = MakeEnvs(real, 1);
+    const int od = a[0]->spec().obs_dim;
+    std::vector<double> oa(od), ob(od);
+    a[0]->Reset(3, oa.data());
+    b[0]->Reset(3, ob.data());
+    double differ = 0;
+    for (int t = 0; t < 30; ++t) {
+      const double act = 0.2 * std::sin(0.3 * t);
+      const StepResult ra = a[0]->Step(&act, oa.data());
+      const StepResult rb = b[0]->Step(&act, ob.data());
+      ASSERT_EQ(oa, ob) << error_deg << " deg, step " << t;
+      if (error_deg == 0) {
+        EXPECT_NEAR(ra.reward, rb.reward, 1e-12) << "step " << t;
+      }
+      differ = std::max(differ, std::fabs(ra.reward - rb.reward));
+      if (ra.terminated || ra.truncated) break;
+    }
+    if (error_deg > 0) {
+      EXPECT_GT(differ, 0.05);
+    }
+  }
+}
+
 // reward.action_rate_cost (PC1-PC1): with and without it the same episode differs in reward by
 // exactly the cost times |a_t - a_{t-1}| (clipped actions, a_{-1} = 0), and in nothing else.
 TEST(ActionRateCost, ChargesTheChangeOfTheNormalAction) {

@@ -189,6 +189,36 @@ TEST(Agent, ResidualWipeAddsThePiLawToThePolicysCorrection) {
   EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), 0.25 * 0.003, 1e-15);
 }
 
+// normal_error appends e_n, the normal force error the paper's ten values encode, after err_sum.
+TEST(Agent, WipeObservesTheNormalErrorAfterItsSum) {
+  AgentConfig cfg = Wipe();
+  cfg.error_integral = true;
+  cfg.normal_error = true;
+  const AgentSpec spec = MakeAgentSpec(cfg);
+  ASSERT_EQ(spec.obs_dim, 12);
+  EXPECT_EQ(spec.obs_names[10], "err_sum");
+  EXPECT_EQ(spec.obs_names[11], "e_n");
+  Demonstration demo;
+  demo.normal = Vector3d::UnitZ();
+  demo.wipe_direction = Vector3d::UnitX();
+  AgentState s;
+  const std::vector<double> first = Begin(cfg, demo, &s);
+  EXPECT_EQ(first[10], 0.0);    // nothing summed before the first step
+  EXPECT_EQ(first[11], -10.5);  // at rest: df = -f_c n, 10 bins
+  std::vector<double> obs(12);
+  const double a[1] = {0};
+  DecodeAction(cfg, a, &s);
+  Observe(cfg, Vector3d(0, 0, 12.3), &s, obs.data());  // 2 bins over f_c
+  EXPECT_EQ(obs[11], 2.5);
+  EXPECT_EQ(obs[10], 2.5);
+  DecodeAction(cfg, a, &s);
+  Observe(cfg, Vector3d(0, 0, 7.5), &s, obs.data());  // 2 bins under
+  EXPECT_EQ(obs[11], -2.5);
+  EXPECT_EQ(obs[10], 0.0);
+  cfg.error_integral = false;  // e_n alone takes err_sum's place
+  EXPECT_EQ(MakeAgentSpec(cfg).obs_names[10], "e_n");
+}
+
 TEST(Agent, ObservesUnitForceWithNoiseFloorAndMagnitudeBins) {
   const AgentConfig cfg = Direction();
   AgentState s;
