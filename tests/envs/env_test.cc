@@ -172,9 +172,10 @@ TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
 // In a residual wipe env (action.residual: classical) the baselines act as corrections to the PI
 // the agent adds: the classical law and open loop give the plain env's episodes exactly.
 TEST(Baselines, AreTheSameLawsInAResidualWipeEnv) {
-  const EnvConfig plain = LoadEnvConfig(Config("pc1_pc1.yaml"));
+  EnvConfig plain = LoadEnvConfig(Config("pc1_pc1.yaml"));
+  plain.pc1.residual_on_classical = false;
   EnvConfig residual = plain;
-  residual.pc1.residual_on_classical = !plain.pc1.residual_on_classical;
+  residual.pc1.residual_on_classical = true;
   EvalOptions o;
   o.episodes = 12;
   o.threads = 2;
@@ -272,6 +273,7 @@ TEST(History, AppendsPreviousObservationsAndActionsNewestFirst) {
   EnvConfig plain = LoadEnvConfig(Config("pc1_pc1.yaml"));
   plain.common.history_steps = 0;
   plain.common.error_integral = false;  // the paper's 10 values (err_sum: tests/envs/robustness)
+  plain.common.normal_error = false;
   EnvConfig stacked = plain;
   stacked.common.history_steps = 2;
   auto a = MakeEnvs(plain, 1), b = MakeEnvs(stacked, 1);

@@ -112,6 +112,7 @@ TEST(ErrorIntegral, SumsTheObservedNormalErrorEveryStep) {
   EnvConfig cfg = LoadEnvConfig(Config("pc1_pc1"));
   cfg.common.history_steps = 0;
   cfg.common.error_integral = true;
+  cfg.common.normal_error = false;
   auto envs = MakeEnvs(cfg, 1);
   ASSERT_EQ(envs[0]->spec().obs_dim, 11);
   EXPECT_EQ(envs[0]->spec().obs_names[10], "err_sum");
