@@ -24,9 +24,15 @@ observation:
   # The paper's observation plus the previous 2 (observation, action) pairs: the policy can then
   # integrate like the PI (memoryless: rmse 1.3x the PI's; 1 step: 1.1-1.3x; 2: 0.96-1.05x).
   history_steps: 2
-  # And the running sum of the normal force error the observation shows (the PI's integral):
-  # settled RMSE 0.67 -> 0.48 N, and 0.45 -> 0.985 success at 17 deg of error (docs/training.md).
-  error_integral: true
+  # Not the running sum of the normal force error (session 5: settled RMSE 0.67 -> 0.48 N for a
+  # policy acting alone): with action.residual the PI below keeps that integral, and a residual
+  # policy that also saw it settled worse (0.36 / 0.51 N against 0.32 / 0.37 N without it,
+  # seeds 1 / 2; docs/training.md, session 8).
+  error_integral: false
+  # The normal force error e_n = (df/|df|).n (f_desk + 1/2) f_step the ten values above encode,
+  # as one more input (a product a tanh network only approximates): with the residual, settled
+  # RMSE 0.32-0.37 -> 0.25-0.27 N and force RMSE 1.01x -> 0.91-0.96x the PI's.
+  normal_error: true
 randomisation:
   max_error_deg: 10
   surface_tilt_deg: [0, 10]
@@ -42,6 +48,11 @@ thresholds:
   reward_force_error: normal
 action:
   dn_max_m: 0.003
+  # The policy's d_n is a correction added to the classical PI's below on the same observation
+  # (residual policy learning): the learned law keeps the PI's integral action, so a constant
+  # disturbance (a drifting normal, the network's own bias) is rejected. The baselines act as
+  # corrections too: classical is the zero correction, open loop cancels the PI.
+  residual: classical
 classical:
   kp_m_per_n: 0.0002
   ki_m_per_n: 2e-05
