@@ -20,59 +20,26 @@
 #include <thread>
 #include <vector>
 
+#include "tests/cli/cli_fixture.h"
+
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
+using namespace sa::cli_test;
 
-const std::string kSrc = SA_SOURCE_DIR;
-const std::string kBin = SA_BINARY_DIR;
-const std::string kSkillagent = kBin + "/cli/skillagent";
-// Each test's own folder (ctest runs the tests of this file as parallel processes).
-fs::path g_dir;
-
-struct Result {
-  int code;
-  std::string err;
-};
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Runs `skillagent ARGS` with a time limit; code 124 means it hung (timeout(1)'s code).
-Result Cli(const std::string& args, int timeout_s = 20) {
-  const fs::path err = g_dir / "stderr.txt";
-  const std::string cmd = "OMP_WAIT_POLICY=passive timeout -s KILL " + std::to_string(timeout_s) +
-                          " " + kSkillagent + " " + args + " >/dev/null 2>" + err.string();
-  const int rc = std::system(cmd.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ReadText(err)};
-}
-
-std::string Write(const std::string& name, const std::string& text) {
-  const fs::path p = g_dir / name;
-  std::ofstream(p) << text;
-  return p.string();
-}
-
-#define EXPECT_REFUSED(r, part)                                                                 \
-  do {                                                                                          \
-    const Result r_ = (r);                                                                      \
-    EXPECT_EQ(r_.code, 2) << r_.err;                                                            \
-    EXPECT_NE(r_.err.find(part), std::string::npos) << "'" << (part) << "' not in: " << r_.err; \
-  } while (0)
-
-class BadInput : public ::testing::Test {
+// Each test runs in a folder of its own (CliFixture: ctest runs this file's tests as parallel
+// processes); a command is killed after 20 s unless it says otherwise (code 137: it hung).
+class BadInput : public CliFixture {
  protected:
-  void SetUp() override {
-    g_dir = fs::path(kBin) / "cli_bad_input" /
-            ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(g_dir);
-    fs::create_directories(g_dir);
+  BadInput() : CliFixture("cli_bad_input", 20) {}
+
+  // An env config with its relative model path made absolute, so it can live in the test folder.
+  std::string EnvCopy(const std::string& shipped, const std::string& name) const {
+    std::string env = ReadText(kSrc + "/configs/envs/" + shipped);
+    env.replace(env.find("model: ../../"), 13, "model: " + kSrc + "/");
+    return Write(name, env);
   }
 };
 
@@ -98,7 +65,7 @@ std::string TrainConfig(const std::string& ppo_extra, const std::string& tail = 
 TEST_F(BadInput, KeyGivenTwiceNamesBothLines) {
   const std::string train =
       Write("dup_train.yaml", TrainConfig("  gamma: 0.9\n  ent_coef: 0\n  gamma: 0.5\n"));
-  const fs::path out = g_dir / "dup_run";
+  const fs::path out = dir_ / "dup_run";
   EXPECT_REFUSED(Cli("train " + train + " --out " + out.string() + " --quiet"),
                  train + ":9:3: key 'ppo.gamma': given twice, at lines 7 and 9 (remove one)");
   EXPECT_FALSE(fs::exists(out)) << "a refused config must not start a run";
@@ -120,10 +87,10 @@ TEST_F(BadInput, KeyGivenTwiceNamesBothLines) {
 
 TEST_F(BadInput, NonFiniteNumbersRefusedWithTheValue) {
   const std::string nan = Write("nan_train.yaml", TrainConfig("  gamma: .nan\n"));
-  EXPECT_REFUSED(Cli("train " + nan + " --out " + (g_dir / "nan_run").string() + " --quiet"),
+  EXPECT_REFUSED(Cli("train " + nan + " --out " + (dir_ / "nan_run").string() + " --quiet"),
                  nan + ":7:10: key 'ppo.gamma': must be a finite number (got '.nan')");
   const std::string inf = Write("inf_train.yaml", TrainConfig("  learning_rate: .inf\n"));
-  EXPECT_REFUSED(Cli("train " + inf + " --out " + (g_dir / "inf_run").string() + " --quiet"),
+  EXPECT_REFUSED(Cli("train " + inf + " --out " + (dir_ / "inf_run").string() + " --quiet"),
                  inf + ":7:18: key 'ppo.learning_rate': must be a finite number (got '.inf')");
   std::string env = ReadText(kEnv);
   env.replace(env.find("model: ../../"), 13, "model: " + kSrc + "/");
@@ -139,13 +106,13 @@ TEST_F(BadInput, NonFiniteNumbersRefusedWithTheValue) {
 TEST_F(BadInput, IntegersBeyondTheirRangeRefused) {
   const std::string big =
       Write("big_train.yaml", TrainConfig("", "checkpoint:\n  every_iterations: 3000000000\n"));
-  EXPECT_REFUSED(Cli("train " + big + " --out " + (g_dir / "big_run").string() + " --quiet"),
+  EXPECT_REFUSED(Cli("train " + big + " --out " + (dir_ / "big_run").string() + " --quiet"),
                  big +
                      ":12:21: key 'checkpoint.every_iterations': out of range [1, 2147483647] "
                      "(got 3000000000)");
   const std::string huge =
       Write("huge_train.yaml", TrainConfig("", "seed: 99999999999999999999\n"));
-  EXPECT_REFUSED(Cli("train " + huge + " --out " + (g_dir / "huge_run").string() + " --quiet"),
+  EXPECT_REFUSED(Cli("train " + huge + " --out " + (dir_ / "huge_run").string() + " --quiet"),
                  huge +
                      ":11:7: key 'seed': out of range [0, 9223372036854775807] "
                      "(got 99999999999999999999)");
@@ -156,15 +123,15 @@ TEST_F(BadInput, EmptyFileRefused) {
   EXPECT_REFUSED(Cli("eval --env " + empty),
                  empty + ": empty config (no keys); expected a mapping of keys");
   const std::string comments = Write("comments.yaml", "# nothing but a comment\n");
-  EXPECT_REFUSED(Cli("train " + comments + " --out " + (g_dir / "empty_run").string()),
+  EXPECT_REFUSED(Cli("train " + comments + " --out " + (dir_ / "empty_run").string()),
                  comments + ": empty config (no keys)");
 }
 
 // Was: "key 'env': required" (the directory read as an empty file).
 TEST_F(BadInput, DirectoryAsConfigRefused) {
-  const std::string dir = (g_dir / "a_folder").string();
+  const std::string dir = (dir_ / "a_folder").string();
   fs::create_directories(dir);
-  EXPECT_REFUSED(Cli("train " + dir + " --out " + (g_dir / "dir_run").string()),
+  EXPECT_REFUSED(Cli("train " + dir + " --out " + (dir_ / "dir_run").string()),
                  dir + ": is a directory, not a config file");
   EXPECT_REFUSED(Cli("eval --env " + dir), dir + ": is a directory, not a config file");
   EXPECT_REFUSED(Cli("robot info --robot " + dir), dir + ": is a directory, not a config file");
@@ -172,7 +139,7 @@ TEST_F(BadInput, DirectoryAsConfigRefused) {
 
 // A FIFO blocks open(2) and read(2) and /dev/zero never ends: both are refused before a read.
 TEST_F(BadInput, FifoAndDevZeroRefusedWithoutHanging) {
-  const std::string fifo = (g_dir / "fifo").string();
+  const std::string fifo = (dir_ / "fifo").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const std::string eval = "eval --env " + kEnv + " --episodes 1 ";
   EXPECT_REFUSED(Cli(eval + "--policy " + fifo, 10),
@@ -183,9 +150,9 @@ TEST_F(BadInput, FifoAndDevZeroRefusedWithoutHanging) {
                  fifo + ": is a FIFO (named pipe), not a checkpoint");
   EXPECT_REFUSED(Cli(eval + "--checkpoint /dev/zero", 10),
                  "/dev/zero: is a character device, not a checkpoint");
-  EXPECT_REFUSED(Cli("export /dev/zero -o " + (g_dir / "p.h5").string(), 10),
+  EXPECT_REFUSED(Cli("export /dev/zero -o " + (dir_ / "p.h5").string(), 10),
                  "/dev/zero: is a character device, not a checkpoint");
-  EXPECT_REFUSED(Cli("train " + fifo + " --out " + (g_dir / "fifo_run").string(), 10),
+  EXPECT_REFUSED(Cli("train " + fifo + " --out " + (dir_ / "fifo_run").string(), 10),
                  fifo + ": is a FIFO (named pipe), not a config file");
   EXPECT_REFUSED(Cli("eval --env /dev/zero", 10),
                  "/dev/zero: is a character device, not a config file");
@@ -195,9 +162,9 @@ TEST_F(BadInput, FifoAndDevZeroRefusedWithoutHanging) {
 // the holder's pid) and the first runs on; kill -9 of the first releases the lock.
 TEST_F(BadInput, SecondTrainingIntoTheSameFolderRefused) {
   const std::string cfg = Write("lock_train.yaml", TrainConfig(""));
-  const fs::path out = g_dir / "lock_run";
+  const fs::path out = dir_ / "lock_run";
   const std::string lock = (out / "run.lock").string();
-  const std::string log = (g_dir / "first.txt").string();
+  const std::string log = (dir_ / "first.txt").string();
 
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
@@ -254,20 +221,13 @@ TEST_F(BadInput, SecondTrainingIntoTheSameFolderRefused) {
 
 namespace {
 
-// An env config with its relative model path made absolute, so it can live in the test folder.
-std::string EnvCopy(const std::string& shipped, const std::string& name) {
-  std::string env = ReadText(kSrc + "/configs/envs/" + shipped);
-  env.replace(env.find("model: ../../"), 13, "model: " + kSrc + "/");
-  return Write(name, env);
-}
-
 // `tune --write` on a symlinked config keeps the link and writes its target (rename(2) of a
 // temporary file over the link used to replace the link by a plain file).
 TEST_F(BadInput, TuneWriteThroughASymlinkKeepsTheLink) {
-  fs::create_directories(g_dir / "real");
+  fs::create_directories(dir_ / "real");
   const std::string target = EnvCopy("pc1_pc1.yaml", "real/env.yaml");
   const std::string before = ReadText(target);
-  const fs::path link = g_dir / "link.yaml";
+  const fs::path link = dir_ / "link.yaml";
   fs::create_symlink(target, link);
   const Result r = Cli("tune --env " + link.string() + " --episodes 1 --threads 1 --write", 120);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -277,7 +237,7 @@ TEST_F(BadInput, TuneWriteThroughASymlinkKeepsTheLink) {
   EXPECT_NE(after, before);
   EXPECT_NE(after.find("  tuned: \"skillagent tune: "), std::string::npos) << after;
   EXPECT_NE(r.err.find("wrote the best gains to " + target), std::string::npos) << r.err;
-  for (const auto& e : fs::directory_iterator(g_dir / "real"))
+  for (const auto& e : fs::directory_iterator(dir_ / "real"))
     EXPECT_EQ(e.path().filename(), "env.yaml") << "left behind: " << e.path();
 }
 

@@ -46,17 +46,30 @@ class CliFixture : public ::testing::Test {
 
   /// Runs `skillagent ARGS` with `env` (e.g. "LD_PRELOAD=...") before it on the command line.
   Result Cli(const std::string& args, const std::string& env = "") const {
+    return Run(args, env, timeout_s_);
+  }
+  /// The same with a time limit of its own (a hang is killed: code 137).
+  Result Cli(const std::string& args, int timeout_s) const { return Run(args, "", timeout_s); }
+
+  /// Writes `text` to the test's folder as `name`; its path.
+  std::string Write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+
+  fs::path dir_;
+
+ private:
+  Result Run(const std::string& args, const std::string& env, int timeout_s) const {
     const std::string cmd = "OMP_WAIT_POLICY=passive " + env + " timeout -s KILL " +
-                            std::to_string(timeout_s_) + " " + kSkillagent + " " + args + " >" +
+                            std::to_string(timeout_s) + " " + kSkillagent + " " + args + " >" +
                             (dir_ / "out.txt").string() + " 2>" + (dir_ / "err.txt").string();
     const int rc = std::system(cmd.c_str());
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ReadText(dir_ / "out.txt"),
             ReadText(dir_ / "err.txt")};
   }
 
-  fs::path dir_;
-
- private:
   std::string folder_;
   int timeout_s_;
 };

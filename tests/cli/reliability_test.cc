@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/cli/cli_fixture.h"
 #include "tests/ppo/run_compare.h"
 
 extern char** environ;
@@ -35,19 +36,10 @@ const std::string kSrc = SA_SOURCE_DIR;
 const std::string kBin = SA_BINARY_DIR;
 const std::string kSkillagent = kBin + "/cli/skillagent";
 
-class Reliability : public ::testing::Test {
+// Each test in a folder of its own (CliFixture); the commands run through Shell below.
+class Reliability : public sa::cli_test::CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(kBin) / "cli_reliability" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  std::string Write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  Reliability() : CliFixture("cli_reliability", 600) {}
   // A small PC1-PC1 training: 64 iterations of 64 steps, an evaluation every 1024 steps (best
   // checkpoint selection), a checkpoint every 4 iterations, the shipped configs' lr_schedule:
   // linear and target_kl.
@@ -68,7 +60,6 @@ class Reliability : public ::testing::Test {
                                    "checkpoint:\n"
                                    "  every_iterations: 4\n");
   }
-  fs::path dir_;
 };
 
 struct Result {
