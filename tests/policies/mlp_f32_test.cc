@@ -14,6 +14,7 @@
 
 #include "common/config.h"
 #include "common/rng.h"
+#include "tests/policies/random_mlp.h"
 #include "policies/mlp.h"
 #include "policies/policy.h"
 #include "policies/policy_controller.h"
@@ -88,18 +89,7 @@ TEST(TanhF32, ActivateInPlaceIsElementwiseAndTheSameOnEveryPath) {
   }
 }
 
-Mlp RandomMlp(const std::vector<int>& dims, Rng& g) {
-  Mlp m;
-  for (size_t i = 0; i + 1 < dims.size(); ++i) {
-    DenseLayer l;
-    l.w.resize(dims[i + 1], dims[i]);
-    l.b.resize(dims[i + 1]);
-    for (Eigen::Index k = 0; k < l.w.size(); ++k) l.w.data()[k] = g.Normal() / std::sqrt(dims[i]);
-    for (Eigen::Index k = 0; k < l.b.size(); ++k) l.b[k] = 0.3 * g.Normal();
-    m.layers.push_back(std::move(l));
-  }
-  return m;
-}
+using test::RandomMlp;
 
 // mlp.h's float32 numerics, written plainly: weights rounded to float; a layer of at most 8
 // outputs in four partial sums over k mod 4, combined (s0 + s1) + (s2 + s3); wider layers one sum

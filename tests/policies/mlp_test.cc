@@ -6,22 +6,12 @@
 #include <cstring>
 
 #include "common/rng.h"
+#include "tests/policies/random_mlp.h"
 
 namespace sa::policies {
 namespace {
 
-Mlp RandomMlp(const std::vector<int>& dims, Rng& g) {
-  Mlp m;
-  for (size_t i = 0; i + 1 < dims.size(); ++i) {
-    DenseLayer l;
-    l.w.resize(dims[i + 1], dims[i]);
-    l.b.resize(dims[i + 1]);
-    for (Eigen::Index k = 0; k < l.w.size(); ++k) l.w.data()[k] = g.Normal() / std::sqrt(dims[i]);
-    for (Eigen::Index k = 0; k < l.b.size(); ++k) l.b[k] = 0.3 * g.Normal();
-    m.layers.push_back(std::move(l));
-  }
-  return m;
-}
+using test::RandomMlp;
 
 // The documented numerics (mlp.h), written as plainly as possible.
 std::vector<double> NaiveForward(const Mlp& m, std::vector<double> x) {
