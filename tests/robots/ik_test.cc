@@ -5,23 +5,15 @@
 #include "common/rng.h"
 #include "robots/ik.h"
 #include "robots/robot.h"
+#include "tests/robots/test_robots.h"
 #include "tests/support/alloc_counter.h"
 
 namespace sa::robots {
 namespace {
 
-std::string Source(const std::string& rel) { return std::string(SA_SOURCE_DIR) + "/" + rel; }
+using test::Source;
 
-Eigen::VectorXd RandomQ(const Robot& robot, Rng& rng) {
-  Eigen::VectorXd q(robot.dof());
-  for (int i = 0; i < robot.dof(); ++i) {
-    const IkJoint& j = robot.joints()[i];
-    const double lo = std::isfinite(j.lower) ? j.lower : -M_PI;
-    const double hi = std::isfinite(j.upper) ? j.upper : M_PI;
-    q[i] = rng.Uniform(lo, hi);
-  }
-  return q;
-}
+using test::RandomQ;
 
 struct Case {
   const char* name;

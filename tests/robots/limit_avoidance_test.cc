@@ -15,21 +15,14 @@
 #include "common/rng.h"
 #include "robots/ik.h"
 #include "robots/robot.h"
+#include "tests/robots/test_robots.h"
 
 namespace sa::robots {
 namespace {
 
-std::string Source(const std::string& rel) { return std::string(SA_SOURCE_DIR) + "/" + rel; }
+using test::Source;
 
-Eigen::VectorXd RandomQ(const Robot& robot, Rng& rng) {
-  Eigen::VectorXd q(robot.dof());
-  for (int i = 0; i < robot.dof(); ++i) {
-    const IkJoint& j = robot.joints()[i];
-    q[i] = rng.Uniform(std::isfinite(j.lower) ? j.lower : -M_PI,
-                       std::isfinite(j.upper) ? j.upper : M_PI);
-  }
-  return q;
-}
+using test::RandomQ;
 
 // Smallest distance of any limited joint to its nearer limit, as a fraction of its range.
 double MinLimitMargin(const Robot& robot, const Eigen::VectorXd& q) {

@@ -6,12 +6,13 @@
 
 #include "common/rng.h"
 #include "robots/robot.h"
+#include "tests/robots/test_robots.h"
 #include "tests/robots/robot_facts.h"
 
 namespace sa::robots {
 namespace {
 
-std::string Source(const std::string& rel) { return std::string(SA_SOURCE_DIR) + "/" + rel; }
+using test::Source;
 
 void CheckJointsMatchFacts(const mjModel* m, const std::vector<facts::Joint>& joints) {
   EXPECT_EQ(m->njnt, static_cast<int>(joints.size()));

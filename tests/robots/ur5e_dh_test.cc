@@ -12,11 +12,12 @@
 
 #include "common/rng.h"
 #include "robots/robot.h"
+#include "tests/robots/test_robots.h"
 
 namespace sa::robots {
 namespace {
 
-std::string Source(const std::string& rel) { return std::string(SA_SOURCE_DIR) + "/" + rel; }
+using test::Source;
 
 // UR5e row of "DH Parameters for calculations of kinematics and dynamics" (Universal Robots).
 constexpr std::array<double, 6> kD = {0.1625, 0, 0, 0.1333, 0.0997, 0.0996};
