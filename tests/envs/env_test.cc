@@ -330,11 +330,13 @@ TEST(Pc1Reward, PrintedForceErrorPenalisesHoldingTheTargetNormalForce) {
   EnvConfig normal = LoadEnvConfig(Config("pc1_pc1.yaml"));
   normal.common.history_steps = 0;
   normal.common.error_integral = false;  // the paper's 10 observation values
+  normal.common.normal_error = false;
   normal.pc1.reward_force_error = "normal_floor";
   EnvConfig paper = normal;
   paper.pc1.reward_force_error = "paper";
   auto a = MakeEnvs(normal, 1), b = MakeEnvs(paper, 1);
   auto pi = MakeBaseline("classical", normal);
+  ASSERT_EQ(a[0]->spec().obs_dim, 10);
   std::vector<double> oa(10), ob(10);
   int steady_steps = 0;
   double loss_normal = 0, loss_paper = 0;  // f_max/2 - reward, summed over steady steps
