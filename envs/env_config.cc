@@ -149,7 +149,8 @@ void Fields(F& f, EnvConfig& c) {
     } else {
       f.Positive("target_force_n", c.pc1.target_force_n);
       f.Int("f_max", c.pc1.f_max, 1, 10000);
-      f.Choice("reward_force_error", c.pc1.reward_force_error, {"normal", "normal_floor", "paper", "true_normal"});
+      f.Choice("reward_force_error", c.pc1.reward_force_error,
+               {"normal", "normal_floor", "paper", "true_normal"});
     }
   });
   f.Section("action", [&] {

@@ -247,10 +247,12 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
 
 void Observe(const AgentConfig& cfg, const Vector3d& f, AgentState* s, double* obs) {
   WriteSceneObs(cfg, *s, f, obs);
-  if (s->wipe && cfg.error_integral)
-    s->err_sum = std::clamp(s->err_sum + ObservedNormalError(cfg.f_step_n, obs), -kMaxErrorSum,
-                            kMaxErrorSum);
-  if (s->wipe) WriteWipeExtras(cfg, *s, obs);
+  if (s->wipe) {
+    if (cfg.error_integral)
+      s->err_sum = std::clamp(s->err_sum + ObservedNormalError(cfg.f_step_n, obs), -kMaxErrorSum,
+                              kMaxErrorSum);
+    WriteWipeExtras(cfg, *s, obs);
+  }
   if (!s->history.empty()) {
     // Newest first: shift the entries back by one and put (o_t, a_t) in front.
     const int entry = s->scene_obs_dim + s->act_dim;

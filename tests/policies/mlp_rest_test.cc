@@ -10,22 +10,12 @@
 
 #include "common/rng.h"
 #include "policies/mlp.h"
+#include "tests/policies/random_mlp.h"
 
 namespace sa::policies {
 namespace {
 
-Mlp RandomNet(const std::vector<int>& dims, Rng& g) {
-  Mlp m;
-  for (size_t i = 0; i + 1 < dims.size(); ++i) {
-    DenseLayer l;
-    l.w.resize(dims[i + 1], dims[i]);
-    l.b.resize(dims[i + 1]);
-    for (Eigen::Index k = 0; k < l.w.size(); ++k) l.w.data()[k] = g.Normal() / std::sqrt(dims[i]);
-    for (Eigen::Index k = 0; k < l.b.size(); ++k) l.b[k] = 0.3 * g.Normal();
-    m.layers.push_back(std::move(l));
-  }
-  return m;
-}
+using test::RandomMlp;
 
 // mlp.h: y[j] = (((b[j] + W[j,0] x[0]) + W[j,1] x[1]) + ...), a separate multiply and add per
 // term (this file is compiled for baseline x86-64: no FMA to contract into), tanh between layers.
@@ -47,7 +37,7 @@ std::vector<double> Reference(const Mlp& m, std::vector<double> x) {
 }
 
 void ExpectBitIdentical(const std::vector<int>& dims, int trials, Rng& g) {
-  const Mlp m = RandomNet(dims, g);
+  const Mlp m = RandomMlp(dims, g);
   MlpWorkspace ws;
   ws.Resize(m);
   std::string shape;

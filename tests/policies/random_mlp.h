@@ -1,4 +1,4 @@
-// A random MLP for the kernel tests (mlp_test, mlp_f32_test): layer i's weights N(0, 1/fan_in),
+// A random MLP for the kernel tests (mlp_test, mlp_f32_test, mlp_rest_test): layer i's weights N(0, 1/fan_in),
 // biases N(0, 0.3^2), drawn from `g` in layer order, weights before biases.
 #pragma once
 
@@ -11,8 +11,9 @@
 
 namespace sa::policies::test {
 
-// static: the two test files are compiled with different floating-point flags (mlp_f32_test with
-// -ffp-contract=off), so each keeps its own copy instead of the linker merging one.
+// static: the test files are compiled with different floating-point flags (mlp_f32_test with
+// -ffp-contract=off, mlp_rest_test for baseline x86-64), so each keeps its own copy instead of
+// the linker merging one.
 static inline Mlp RandomMlp(const std::vector<int>& dims, Rng& g) {
   Mlp m;
   for (size_t i = 0; i + 1 < dims.size(); ++i) {
