@@ -16,27 +16,42 @@ namespace sa::cli {
 
 namespace {
 
-/// A PC1-PC1 policy trained as a correction to the classical PI acts only with the same PI.
+/// A policy trained as a correction to the classical law (action.residual: classical) acts only
+/// with the same law: the same gains and the same action scales.
+bool SameActionBase(const skills::AgentConfig& a, const skills::AgentConfig& b) {
+  if (a.residual_on_classical != b.residual_on_classical) return false;
+  if (!a.residual_on_classical) return true;
+  if (a.skill == skills::ContactSkill::kPc1Pc1)
+    return a.pi_kp_m_per_n == b.pi_kp_m_per_n && a.pi_ki_m_per_n == b.pi_ki_m_per_n &&
+           a.dn_max_m == b.dn_max_m;
+  return a.admittance == b.admittance && a.dc_max == b.dc_max && a.yield_max_m == b.yield_max_m &&
+         a.f_step_n == b.f_step_n;
+}
+
+std::string DescribeActionBase(const skills::AgentConfig& a) {
+  if (!a.residual_on_classical) return "action.residual: none";
+  char text[200];
+  if (a.skill == skills::ContactSkill::kPc1Pc1)
+    std::snprintf(text, sizeof text, "action.residual: classical (kp %g m/N, ki %g m/N, dn_max %g m)",
+                  a.pi_kp_m_per_n, a.pi_ki_m_per_n, a.dn_max_m);
+  else
+    std::snprintf(text, sizeof text,
+                  "action.residual: classical (direction gain %g, lateral gain %g m/N, dead band "
+                  "%g N, dc_max %g, yield_max %g m)",
+                  a.admittance.direction_gain, a.admittance.lateral_gain_m_per_n,
+                  a.admittance.dead_band_n, a.dc_max, a.yield_max_m);
+  return text;
+}
+
 void CheckResidualBase(const envs::EnvConfig& cfg, const std::string& file,
                        const std::string& policy_env_yaml) {
   if (policy_env_yaml.empty()) return;  // a policy file without its env config: nothing to check
   const skills::AgentConfig trained = skills::ParseAgentConfig(policy_env_yaml, file);
   const skills::AgentConfig here = envs::AgentConfigFrom(cfg);
-  if (trained.residual_on_pi == here.residual_on_pi &&
-      (!here.residual_on_pi || (trained.pi_kp_m_per_n == here.pi_kp_m_per_n &&
-                                trained.pi_ki_m_per_n == here.pi_ki_m_per_n &&
-                                trained.dn_max_m == here.dn_max_m)))
-    return;
-  auto describe = [](const skills::AgentConfig& a) {
-    if (!a.residual_on_pi) return std::string("action.residual: none");
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "action.residual: classical (kp %g m/N, ki %g m/N, dn_max %g m)",
-                  a.pi_kp_m_per_n, a.pi_ki_m_per_n, a.dn_max_m);
-    return std::string(text);
-  };
-  throw InputError(file + ": policy trained with " + describe(trained) + " but env " + cfg.file +
-                   " has " + describe(here) + ": its actions would mean another d_n");
+  if (SameActionBase(trained, here)) return;
+  throw InputError(file + ": policy trained with " + DescribeActionBase(trained) + " but env " +
+                   cfg.file + " has " + DescribeActionBase(here) +
+                   ": its actions would mean another motion");
 }
 
 }  // namespace

@@ -156,14 +156,19 @@ void Fields(F& f, EnvConfig& c) {
   f.Section("action", [&] {
     if (pc1) {
       f.Num("dn_max_m", c.pc1.dn_max_m, 1e-6, 0.05);
-      f.Flag("residual", c.pc1.residual_on_classical, "none", "classical");
     } else {
       f.Flag("mode", c.direction.direction_only, "direction_and_yield", "direction_only");
       f.Num("dc_max", c.direction.dc_max, 1e-6, 1);
       f.Num("yield_max_m", c.direction.yield_max_m, 0, 0.05);
     }
+    f.Flag("residual", m.residual_on_classical, "none", "classical");
   });
-  if (pc1) f.Section("reward", [&] { f.Num("action_rate_cost", c.pc1.action_rate_cost, 0, 100); });
+  if (pc1) {
+    f.Section("reward", [&] {
+      f.Num("action_rate_cost", c.pc1.action_rate_cost, 0, 100);
+      f.Num("action_cost", c.pc1.action_cost, 0, 100);
+    });
+  }
   if (!pc1) {
     f.Section("reward", [&] {
       f.Num("yield_cost_n", c.direction.yield_cost_n, 0, 1000);
@@ -300,16 +305,21 @@ skills::AgentConfig AgentConfigFrom(const EnvConfig& c) {
     a.f_max = c.pc1.f_max;
     a.error_integral = c.common.error_integral;
     a.normal_error = c.common.normal_error;
-    a.residual_on_pi = c.pc1.residual_on_classical;
-    if (a.residual_on_pi) {
-      a.pi_kp_m_per_n = c.classical.kp_m_per_n;
-      a.pi_ki_m_per_n = c.classical.ki_m_per_n;
-    }
   } else {
     a.direction_only = c.direction.direction_only;
     a.dc_max = c.direction.dc_max;
     a.yield_max_m = c.direction.yield_max_m;
     a.turn_hand = a.skill == ContactSkill::kRvRv;
+  }
+  a.residual_on_classical = c.common.residual_on_classical;
+  if (a.residual_on_classical) {
+    if (a.skill == ContactSkill::kPc1Pc1) {
+      a.pi_kp_m_per_n = c.classical.kp_m_per_n;
+      a.pi_ki_m_per_n = c.classical.ki_m_per_n;
+    } else {
+      a.admittance = {c.classical.direction_gain, c.classical.lateral_gain_m_per_n,
+                      c.classical.dead_band_n};
+    }
   }
   return a;
 }

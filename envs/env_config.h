@@ -46,6 +46,10 @@ struct CommonConfig {
   int history_steps = 0;
   bool error_integral = false;  // PC1-PC1: append the observed normal error's running sum
   bool normal_error = false;    // PC1-PC1: and then the observed normal error itself
+  // `action.residual: classical`: the action is a correction added to the classical law's on
+  // the same observation (PC1-PC1's PI, PR-PR / RV-RV's admittance; residual policy learning,
+  // skills::AgentConfig::residual_on_classical); the baselines then act as corrections too.
+  bool residual_on_classical = false;
   // Demonstration error: the observed direction is the true one tilted by an angle drawn
   // uniformly in [0, max_error_deg] about a random perpendicular axis.
   double max_error_deg = 15;
@@ -112,9 +116,10 @@ struct Pc1Pc1Config {
   // at a stiff contact costs the force error little per step but breaks F-u = f_c all wipe long;
   // the rate cost makes the cycle's swings cost. 0: off.
   double action_rate_cost = 0;
-  // `action.residual: classical`: the action is a correction to the classical PI's d_n
-  // (skills::AgentConfig::residual_on_pi); the baselines then act as corrections too.
-  bool residual_on_classical = false;
+  // Reward also - action_cost * |a_t| (the policy's normal action, in [-1, 1]): with
+  // action.residual the price of departing from the classical PI, so the correction is spent
+  // where it pays (the transient) and not on the settled error the PI's integral removes.
+  double action_cost = 0;
 };
 
 /// The classical baselines' gains (tuned by `skillagent tune`, stored with the search result).

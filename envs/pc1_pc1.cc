@@ -99,7 +99,8 @@ StepResult Pc1Pc1Env::Step(const double* action, double* obs) {
     r.reward = -pc.f_max;
     r.terminated = true;
   } else {
-    r.reward = pc.f_max / 2.0 - f_desk - pc.action_rate_cost * std::fabs(a - last_action_);
+    r.reward = pc.f_max / 2.0 - f_desk - pc.action_rate_cost * std::fabs(a - last_action_) -
+               pc.action_cost * std::fabs(a);
     if (goal) {
       r.reward += pc.f_max / 2.0;
       r.terminated = true;

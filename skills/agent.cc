@@ -73,6 +73,25 @@ double WipePi::Step(double e_n) {
   return std::clamp(dn, -dn_max_m, dn_max_m);
 }
 
+void AdmittanceAction(const AgentConfig& cfg, const AdmittanceGains& g, const double* obs,
+                      double* action) {
+  const Vector3d c(obs[0], obs[1], obs[2]);
+  const Vector3d u(obs[3], obs[4], obs[5]);
+  // The force estimate the observation allows: the unit vector times its bin's centre.
+  const Vector3d f = u.squaredNorm() < 0.5 ? Vector3d::Zero()
+                                           : Vector3d(u * (obs[6] + 0.5) * cfg.f_step_n);
+  Vector3d dc = Vector3d::Zero(), lat = Vector3d::Zero();
+  if (f.norm() > g.dead_band_n) {
+    const Vector3d f_perp = f - f.dot(c) * c;
+    dc = g.direction_gain * f_perp / f.norm();  // the unit force's part orthogonal to the motion
+    lat = g.lateral_gain_m_per_n * f_perp;
+  }
+  for (int i = 0; i < 3; ++i) action[i] = std::clamp(dc[i] / cfg.dc_max, -1.0, 1.0);
+  if (cfg.direction_only) return;
+  for (int i = 0; i < 3; ++i)
+    action[3 + i] = cfg.yield_max_m > 0 ? std::clamp(lat[i] / cfg.yield_max_m, -1.0, 1.0) : 0.0;
+}
+
 double ObservedNormalError(double f_step_n, const double* obs) {
   const Vector3d u(obs[6], obs[7], obs[8]);
   if (u.squaredNorm() < 0.5) return 0;
@@ -128,18 +147,26 @@ AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::stri
     c.f_max = th.Int32("f_max", c.f_max, 1, 10000);
     c.error_integral = obs.Bool("error_integral", c.error_integral);
     c.normal_error = obs.Bool("normal_error", c.normal_error);
-    c.residual_on_pi = act.Choice("residual", "none", {"none", "classical"}) == "classical";
-    if (c.residual_on_pi) {
-      ConfigReader cl = r.Child("classical");
-      c.pi_kp_m_per_n = cl.Double("kp_m_per_n", c.pi_kp_m_per_n, 0, 0.01);
-      c.pi_ki_m_per_n = cl.Double("ki_m_per_n", c.pi_ki_m_per_n, 0, 0.01);
-    }
   } else {
     c.direction_only = act.Choice("mode", "direction_and_yield",
                                   {"direction_and_yield", "direction_only"}) == "direction_only";
     c.dc_max = act.Double("dc_max", c.dc_max, 1e-6, 1);
     c.yield_max_m = act.Double("yield_max_m", c.yield_max_m, 0, 0.05);
     c.turn_hand = c.skill == ContactSkill::kRvRv;
+  }
+  c.residual_on_classical =
+      act.Choice("residual", "none", {"none", "classical"}) == "classical";
+  if (c.residual_on_classical) {
+    ConfigReader cl = r.Child("classical");
+    if (c.skill == ContactSkill::kPc1Pc1) {
+      c.pi_kp_m_per_n = cl.Double("kp_m_per_n", c.pi_kp_m_per_n, 0, 0.01);
+      c.pi_ki_m_per_n = cl.Double("ki_m_per_n", c.pi_ki_m_per_n, 0, 0.01);
+    } else {
+      AdmittanceGains& g = c.admittance;
+      g.direction_gain = cl.Double("direction_gain", g.direction_gain, 0, 1);
+      g.lateral_gain_m_per_n = cl.Double("lateral_gain_m_per_n", g.lateral_gain_m_per_n, 0, 0.01);
+      g.dead_band_n = cl.Double("dead_band_n", g.dead_band_n, 0, 100);
+    }
   }
   return c;
 }
@@ -205,6 +232,12 @@ void BeginEpisode(const AgentConfig& cfg, const Vector3d& p_start, const Quatern
 AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState* s) {
   for (int i = 0; i < s->act_dim; ++i) s->last_action[i] = std::clamp(action[i], -1.0, 1.0);
   const double* a = s->last_action.data();
+  double with_base[6];  // PR-PR / RV-RV residual: the policy's correction plus the admittance's
+  if (!s->wipe && cfg.residual_on_classical) {
+    AdmittanceAction(cfg, cfg.admittance, s->last_obs.data(), with_base);
+    for (int i = 0; i < s->act_dim; ++i) with_base[i] = std::clamp(with_base[i] + a[i], -1.0, 1.0);
+    a = with_base;
+  }
   AgentMove m;
   m.p_from = s->p_cmd;
   m.q_from = s->q_cmd;
@@ -213,7 +246,7 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
   if (s->wipe) {
     // PC1-PC1: the tangent step along d plus the policy's d_n along the observed normal.
     double dn = a[0] * cfg.dn_max_m;
-    if (cfg.residual_on_pi)
+    if (cfg.residual_on_classical)
       dn = std::clamp(s->pi.Step(ObservedNormalError(cfg.f_step_n, s->last_obs.data())) + dn,
                       -cfg.dn_max_m, cfg.dn_max_m);
     m.p_to = s->p_cmd + len * s->d + dn * s->n;

@@ -43,6 +43,14 @@ const std::vector<std::string>& Terminations(ContactSkill skill);
 /// The three skills' names, for a config's `skill` choice.
 const std::vector<std::string>& ContactSkillNames();
 
+/// The gains of PR-PR / RV-RV's classical law (AdmittanceAction).
+struct AdmittanceGains {
+  double direction_gain = 0.02;        ///< dc = k (fhat - (fhat.c) c)
+  double lateral_gain_m_per_n = 1e-4;  ///< yield = g f_perp
+  double dead_band_n = 0.5;            ///< no correction while the estimated |f| is at or below it
+  friend bool operator==(const AdmittanceGains&, const AdmittanceGains&) = default;
+};
+
 /// What a skill agent needs to know of its environment config. envs/ fills it from its EnvConfig
 /// (envs::AgentConfigFrom), the executor from the env config stored in a policy file
 /// (ParseAgentConfig). Defaults are the env config's defaults.
@@ -70,11 +78,13 @@ struct AgentConfig {
   /// PC1-PC1: the observation also holds that normal error itself, e_n = (df/|df|).n (f_desk +
   /// 1/2) f_step (a product of observed values, which a tanh network only approximates).
   bool normal_error = false;
-  /// PC1-PC1, `action.residual: classical`: the policy's d_n is a correction added to the
-  /// classical PI law's (WipePi with these gains, on the same observation): residual policy
-  /// learning, so the learned law keeps the PI's integral action where it settles.
-  bool residual_on_pi = false;
-  double pi_kp_m_per_n = 0, pi_ki_m_per_n = 0;
+  /// `action.residual: classical`: the policy's action is a correction added to the classical
+  /// law's on the same observation (residual policy learning): PC1-PC1's PI (WipePi with the pi_
+  /// gains), so the learned law keeps the PI's integral action where it settles; PR-PR / RV-RV's
+  /// admittance (AdmittanceAction with `admittance`), so training starts from a law that holds.
+  bool residual_on_classical = false;
+  double pi_kp_m_per_n = 0, pi_ki_m_per_n = 0;  ///< PC1-PC1's base
+  AdmittanceGains admittance;                    ///< PR-PR / RV-RV's base
 
   friend bool operator==(const AgentConfig&, const AgentConfig&) = default;
 };
@@ -94,6 +104,15 @@ struct WipePi {
   /// One control step: integrates e (N) and returns the clamped d_n (m).
   double Step(double e_n);
 };
+
+/// PR-PR / RV-RV's classical law (section 4.3: the admittance that turns the motion along the
+/// force the constraint exerts), the "classical" baseline's and a residual policy's base, on the
+/// observation [c, fhat, f_desc]: with the force estimate f = fhat (f_desc + 1/2) f_step and
+/// f_perp its part orthogonal to c, dc = k f_perp / |f| and the yield g f_perp (zero while |f|
+/// is at or below the dead band), normalised by dc_max and yield_max_m and clipped to [-1, 1].
+/// Writes 3 values (direction_only) or 6.
+void AdmittanceAction(const AgentConfig& cfg, const AdmittanceGains& gains, const double* obs,
+                      double* action);
 
 /// The normal force error F-u - f_c a PC1-PC1 observation [n, d, df/|df|, f_desk, ...] encodes:
 /// (df/|df|).n (f_desk + 1/2) f_step, 0 when df is below the noise floor (zero unit vector).
@@ -127,7 +146,7 @@ struct AgentState {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();  ///< PC1-PC1: observed normal
   Eigen::Vector3d d = Eigen::Vector3d::Zero();  ///< PC1-PC1: wipe direction
   double err_sum = 0;            ///< PC1-PC1 with error_integral: sum of the observed F-u - f_c, N
-  WipePi pi;                     ///< PC1-PC1 with residual_on_pi: the base law's state
+  WipePi pi;                     ///< PC1-PC1 with residual_on_classical: the PI's state
   Eigen::Vector3d p_cmd = Eigen::Vector3d::Zero();             ///< commanded hand position
   Eigen::Quaterniond q_cmd = Eigen::Quaterniond::Identity();  ///< commanded hand orientation
   std::vector<double> history;      ///< history_steps x (scene obs, clipped action), newest first
@@ -159,8 +178,11 @@ void BeginEpisode(const AgentConfig& cfg, const Eigen::Vector3d& p_start,
 ///   hand steps StepLength along c_{t+1} plus the yield yield_max_m a[3:6] projected orthogonal
 ///   to c_{t+1}, its norm clamped to the step; with turn_hand (RV-RV) the hand turns by
 ///   FromTwoVectors(c_t, c_{t+1}) about the grasp centre (section 4.3).
-/// - PC1-PC1: the hand steps StepLength along d plus dn_max_m a[0] along n; with residual_on_pi
-///   plus the PI's d_n on the current observation, the sum clamped to +-dn_max_m.
+/// - PC1-PC1: the hand steps StepLength along d plus dn_max_m a[0] along n; with
+///   residual_on_classical plus the PI's d_n on the current observation, the sum clamped to
+///   +-dn_max_m.
+/// - PR-PR, RV-RV with residual_on_classical: a is first replaced by clip(a + the admittance's
+///   action on the current observation, -1, 1).
 AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState* state);
 
 /// The observation after a decoded step, from the step-mean force the environment exerts on

@@ -169,38 +169,51 @@ TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
   }
 }
 
-// In a residual wipe env (action.residual: classical) the baselines act as corrections to the PI
-// the agent adds: the classical law and open loop give the plain env's episodes exactly.
-TEST(Baselines, AreTheSameLawsInAResidualWipeEnv) {
-  EnvConfig plain = LoadEnvConfig(Config("pc1_pc1.yaml"));
-  plain.pc1.residual_on_classical = false;
-  EnvConfig residual = plain;
-  residual.pc1.residual_on_classical = true;
-  EvalOptions o;
-  o.episodes = 12;
-  o.threads = 2;
-  o.seed = 7;
-  for (const char* name : {"classical", "open-loop"}) {
-    const EvalResult a = Evaluate(plain, *MakeBaseline(name, plain), o);
-    const EvalResult b = Evaluate(residual, *MakeBaseline(name, residual), o);
-    ASSERT_EQ(a.episodes.size(), b.episodes.size());
-    for (size_t i = 0; i < a.episodes.size(); ++i) {
-      EXPECT_DOUBLE_EQ(a.episodes[i].force_rmse_n, b.episodes[i].force_rmse_n) << name << " " << i;
-      EXPECT_EQ(a.episodes[i].success, b.episodes[i].success) << name << " " << i;
-    }
-  }
-  // A zero correction is not open loop in a residual env: it is the PI.
+// In a residual env (action.residual: classical) the baselines act as corrections to the
+// classical law the agent adds: every baseline gives the plain env's episodes exactly, and a zero
+// correction is the classical law, not open loop.
+TEST(Baselines, AreTheSameLawsInAResidualEnv) {
   struct Zero : policies::Controller {
+    explicit Zero(int n) : n(n) {}
+    int n;
     std::string name() const override { return "zero"; }
-    void Act(const double*, double* action) override { action[0] = 0; }
+    void Act(const double*, double* action) override { std::fill(action, action + n, 0.0); }
     std::unique_ptr<policies::Controller> Clone() const override {
-      return std::make_unique<Zero>();
+      return std::make_unique<Zero>(n);
     }
   };
-  const EvalResult pi = Evaluate(plain, *MakeBaseline("classical", plain), o);
-  const EvalResult zero = Evaluate(residual, Zero(), o);
-  for (size_t i = 0; i < pi.episodes.size(); ++i)
-    EXPECT_DOUBLE_EQ(pi.episodes[i].force_rmse_n, zero.episodes[i].force_rmse_n) << i;
+  for (const char* file : {"pc1_pc1.yaml", "pr_pr.yaml", "rv_rv.yaml"}) {
+    EnvConfig plain = LoadEnvConfig(Config(file));
+    plain.common.residual_on_classical = false;
+    EnvConfig residual = plain;
+    residual.common.residual_on_classical = true;
+    const bool pc1 = plain.common.skill == skills::ContactSkill::kPc1Pc1;
+    EvalOptions o;
+    o.episodes = pc1 ? 12 : 6;
+    o.threads = 2;
+    o.seed = 7;
+    auto same = [&](const EvalResult& a, const EvalResult& b, const std::string& what) {
+      ASSERT_EQ(a.episodes.size(), b.episodes.size());
+      for (size_t i = 0; i < a.episodes.size(); ++i) {
+        if (pc1)  // the direction skills have no force target: their RMSE is NaN
+          EXPECT_DOUBLE_EQ(a.episodes[i].force_rmse_n, b.episodes[i].force_rmse_n) << what << i;
+        EXPECT_DOUBLE_EQ(a.episodes[i].mean_abs_force_n, b.episodes[i].mean_abs_force_n)
+            << what << i;
+        EXPECT_EQ(a.episodes[i].success, b.episodes[i].success) << what << i;
+      }
+    };
+    std::vector<std::string> names = {"classical", "open-loop"};
+    if (!pc1) names.push_back("direction-only");
+    for (const std::string& name : names)
+      same(Evaluate(plain, *MakeBaseline(name, plain), o),
+           Evaluate(residual, *MakeBaseline(name, residual), o), std::string(file) + " " + name);
+    const int act_dim = pc1 ? 1 : 6;
+    same(Evaluate(plain, *MakeBaseline("classical", plain), o),
+         Evaluate(residual, Zero(act_dim), o), std::string(file) + " zero");
+    // ... and the open-loop episodes differ from the classical ones (the test can fail).
+    EXPECT_NE(Evaluate(plain, *MakeBaseline("open-loop", plain), o).summary.mean_abs_force_n,
+              Evaluate(residual, Zero(act_dim), o).summary.mean_abs_force_n) << file;
+  }
 }
 
 // Penalties come from the episode's forces: the direction-only law on PR-PR overshoots and

@@ -226,5 +226,26 @@ TEST(ActionRateCost, ChargesTheChangeOfTheNormalAction) {
   EXPECT_EQ(charged, 5);  // every step but the repeated 0.1
 }
 
+// reward.action_cost (PC1-PC1): the same episode differs in reward by exactly the cost times
+// |a_t| (the clipped policy action: in a residual env the correction, not the PI's d_n).
+TEST(ActionCost, ChargesThePolicysCorrection) {
+  EnvConfig plain = LoadEnvConfig(Config("pc1_pc1"));
+  ASSERT_TRUE(plain.common.residual_on_classical);
+  EnvConfig costly = WithOverride("pc1_pc1", {"reward.action_cost=3"});
+  ASSERT_EQ(costly.pc1.action_cost, 3.0);
+  auto a = MakeEnvs(plain, 1), b = MakeEnvs(costly, 1);
+  const int od = a[0]->spec().obs_dim;
+  std::vector<double> oa(od), ob(od);
+  a[0]->Reset(5, oa.data());
+  b[0]->Reset(5, ob.data());
+  for (double u : {0.0, 0.2, -0.3, 1.7, 0.0}) {
+    const StepResult ra = a[0]->Step(&u, oa.data());
+    const StepResult rb = b[0]->Step(&u, ob.data());
+    ASSERT_EQ(oa, ob);
+    EXPECT_NEAR(ra.reward - rb.reward, 3.0 * std::fabs(std::clamp(u, -1.0, 1.0)), 1e-12) << u;
+    ASSERT_FALSE(ra.terminated || ra.truncated);
+  }
+}
+
 }  // namespace
 }  // namespace sa::envs

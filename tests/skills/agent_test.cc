@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -156,7 +157,7 @@ TEST(Agent, WipeStepsAlongDAndPressesAlongN) {
 // d_n = kp e + ki sum(e) + dn_max a, clamped to dn_max, with the PI's sum frozen while it saturates.
 TEST(Agent, ResidualWipeAddsThePiLawToThePolicysCorrection) {
   AgentConfig cfg = Wipe();
-  cfg.residual_on_pi = true;
+  cfg.residual_on_classical = true;
   cfg.pi_kp_m_per_n = 2e-4;
   cfg.pi_ki_m_per_n = 2e-5;
   Demonstration demo;
@@ -187,6 +188,60 @@ TEST(Agent, ResidualWipeAddsThePiLawToThePolicysCorrection) {
   Begin(Wipe(), demo, &plain);
   m = DecodeAction(Wipe(), a, &plain);
   EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), 0.25 * 0.003, 1e-15);
+}
+
+// The admittance (the PR-PR / RV-RV classical law) turns the motion along the force the
+// constraint exerts and yields to it: dc = k f_perp / |f|, yield = g f_perp on the force the
+// observation allows (its bin's centre), nothing inside the dead band.
+TEST(Agent, AdmittanceTurnsTowardTheForcesOrthogonalPart) {
+  const AgentConfig cfg = Direction();
+  const AdmittanceGains g{0.02, 2e-4, 0.5};
+  // c = x; the force points back along -x and up along +z: 2 bins, |f| ~ 2.5 N.
+  const Vector3d u = Vector3d(-1, 0, 1).normalized();
+  const double obs[7] = {1, 0, 0, u.x(), u.y(), u.z(), 2};
+  double a[6];
+  AdmittanceAction(cfg, g, obs, a);
+  const Vector3d f_perp = Vector3d(0, 0, u.z() * 2.5);
+  EXPECT_NEAR(a[0], 0, 1e-15);
+  EXPECT_NEAR(a[2], 0.02 * f_perp.z() / 2.5 / 0.05, 1e-15);  // toward +z, the force's side
+  EXPECT_NEAR(a[5], 2e-4 * f_perp.z() / 0.005, 1e-15);
+  EXPECT_GT(a[2], 0);
+  const double quiet[7] = {1, 0, 0, 0, 0, 0, 0};  // below the noise floor: no correction
+  AdmittanceAction(cfg, g, quiet, a);
+  for (double v : a) EXPECT_EQ(v, 0);
+}
+
+// A residual PR-PR / RV-RV agent decodes clip(a + the admittance's action on o_t, -1, 1); the
+// history keeps the policy's own (clipped) action.
+TEST(Agent, ResidualDirectionAgentAddsTheAdmittanceToThePolicysCorrection) {
+  AgentConfig cfg = Direction();
+  cfg.history_steps = 1;
+  cfg.residual_on_classical = true;
+  cfg.admittance = {0.02, 2e-4, 0.5};
+  AgentConfig plain = cfg;
+  plain.residual_on_classical = false;
+  AgentState s, p;
+  Begin(cfg, AlongX(), &s);
+  Begin(plain, AlongX(), &p);
+  const double a[6] = {0, 0, 0.5, 0, 0, 0.2};
+  // At rest (no force) the base is zero: the same move as the plain agent's.
+  AgentMove ms = DecodeAction(cfg, a, &s), mp = DecodeAction(plain, a, &p);
+  ExpectNear(ms.p_to, mp.p_to);
+  std::vector<double> obs(MakeAgentSpec(cfg).obs_dim), obs_p(obs.size());
+  const Vector3d f(-3, 0, 3);
+  Observe(cfg, f, &s, obs.data());
+  Observe(plain, f, &p, obs_p.data());
+  double base[6], sum[6];
+  AdmittanceAction(cfg, cfg.admittance, obs.data(), base);
+  for (int i = 0; i < 6; ++i) sum[i] = std::clamp(a[i] + base[i], -1.0, 1.0);
+  ms = DecodeAction(cfg, a, &s);
+  mp = DecodeAction(plain, sum, &p);
+  ExpectNear(ms.p_to, mp.p_to);
+  EXPECT_TRUE(ms.q_to.isApprox(mp.q_to));
+  EXPECT_GT(base[2], 0.1);  // the base did act
+  // The history holds the policy's action, not the sum.
+  Observe(cfg, f, &s, obs.data());
+  EXPECT_DOUBLE_EQ(obs[7 + 7 + 2], 0.5);
 }
 
 // normal_error appends e_n, the normal force error the paper's ten values encode, after err_sum.
