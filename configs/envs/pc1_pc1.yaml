@@ -53,6 +53,12 @@ action:
   # disturbance (a drifting normal, the network's own bias) is rejected. The baselines act as
   # corrections too: classical is the zero correction, open loop cancels the PI.
   residual: classical
+reward:
+  # - 5 |a_t|: the correction's price. It is spent where it pays (the first steps' transient) and
+  # left at zero where the PI's integral settles the force: 200k steps, seeds 1-3, settled RMSE
+  # 0.200 / 0.272 / 0.258 -> 0.179 / 0.225 / 0.235 N (PI 0.208), a 4x stiffer hand 1.37-2.20x ->
+  # 0.91-1.07x the PI's RMSE (docs/training.md, session 9).
+  action_cost: 5
 classical:
   kp_m_per_n: 0.0002
   ki_m_per_n: 2e-05

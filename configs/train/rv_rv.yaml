@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/rv_rv.yaml
 n_envs: 8
-total_steps: 800000     # 500k: seeds 1-3 at 1.09x / 1.27x / 1.16x classical, still improving; 800k: 0.73x / 0.79x / 0.87x (docs/training.md)
+total_steps: 600000     # a correction to the admittance (action.residual): 500k 0.84x / 0.97x / 0.86x, a 4x hand 1.33-1.59x; 600k 0.82x / 0.77x / 0.80x, 1.18-1.23x (docs/training.md)
 seed: 1
 env_overrides:
   # Beyond the evaluated 15 deg (issue 12): demonstration errors to 22 deg. With the direction cost

@@ -1,6 +1,7 @@
-// A PC1-PC1 policy's d_n means what its training env's action meant: a correction to the
-// classical PI (action.residual: classical) or the whole d_n (none). `eval` of the committed
-// policy in an env whose action.residual differs is exit 2 naming both; in its own, exit 0.
+// A policy's action means what its training env's action meant: a correction to the classical
+// law (action.residual: classical; PC1-PC1's PI, PR-PR / RV-RV's admittance) or the whole action
+// (none). `eval` of each committed policy in an env whose action.residual differs is exit 2
+// naming both; in its own, exit 0.
 #include <string>
 
 #include "tests/cli/cli_fixture.h"
@@ -15,24 +16,27 @@ class CliResidual : public CliFixture {
 };
 
 TEST_F(CliResidual, EvalRefusesAPolicyInAnEnvWithAnotherResidualBase) {
-  const std::string eval = "eval --env " + kSrc + "/configs/envs/pc1_pc1.yaml --policy " + kSrc +
-                           "/models/policies/pc1_pc1.h5 --episodes 1 --threads 1";
-  int refused = 0, accepted = 0;
-  for (const char* residual : {"none", "classical"}) {
-    const Result r = Cli(eval + " --set action.residual=" + residual);
-    if (r.code == 0) {
-      ++accepted;
-      continue;
+  for (const std::string skill : {"pc1_pc1", "rv_rv", "pr_pr"}) {
+    const std::string eval = "eval --env " + kSrc + "/configs/envs/" + skill + ".yaml --policy " +
+                             kSrc + "/models/policies/" + skill + ".h5 --episodes 1 --threads 1";
+    int refused = 0, accepted = 0;
+    for (const char* residual : {"none", "classical"}) {
+      const Result r = Cli(eval + " --set action.residual=" + residual);
+      if (r.code == 0) {
+        ++accepted;
+        continue;
+      }
+      ++refused;
+      EXPECT_EQ(r.code, 2) << r.err;
+      EXPECT_NE(r.err.find(skill + ".h5: policy trained with action.residual: "),
+                std::string::npos)
+          << r.err;
+      EXPECT_NE(r.err.find(std::string("has action.residual: ") + residual), std::string::npos)
+          << r.err;
     }
-    ++refused;
-    EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_NE(r.err.find("pc1_pc1.h5: policy trained with action.residual: "), std::string::npos)
-        << r.err;
-    EXPECT_NE(r.err.find(std::string("has action.residual: ") + residual), std::string::npos)
-        << r.err;
+    EXPECT_EQ(refused, 1) << skill;
+    EXPECT_EQ(accepted, 1) << skill;
   }
-  EXPECT_EQ(refused, 1);
-  EXPECT_EQ(accepted, 1);
 }
 
 }  // namespace
