@@ -382,9 +382,12 @@ TEST(SafetyStop, TruncatesTheEpisodeAndFails) {
   auto envs = MakeEnvs(cfg, 1);
   std::vector<double> obs(envs[0]->spec().obs_dim), act(envs[0]->spec().act_dim, 0.0);
   envs[0]->Reset(EpisodeSeed(3, 0, 0), obs.data());
+  // Open loop in either action form (in the residual env a zero action is the admittance).
+  const auto open_loop = MakeBaseline("open-loop", cfg);
   StepResult r;
   int t = 0;
   do {
+    open_loop->Act(obs.data(), act.data());
     r = envs[0]->Step(act.data(), obs.data());
     ++t;
   } while (!r.terminated && !r.truncated);

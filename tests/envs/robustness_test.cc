@@ -229,7 +229,7 @@ TEST(ActionRateCost, ChargesTheChangeOfTheNormalAction) {
 // reward.action_cost (PC1-PC1): the same episode differs in reward by exactly the cost times
 // |a_t| (the clipped policy action: in a residual env the correction, not the PI's d_n).
 TEST(ActionCost, ChargesThePolicysCorrection) {
-  EnvConfig plain = LoadEnvConfig(Config("pc1_pc1"));
+  EnvConfig plain = WithOverride("pc1_pc1", {"reward.action_cost=0"});
   ASSERT_TRUE(plain.common.residual_on_classical);
   EnvConfig costly = WithOverride("pc1_pc1", {"reward.action_cost=3"});
   ASSERT_EQ(costly.pc1.action_cost, 3.0);
