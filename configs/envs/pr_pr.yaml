@@ -40,6 +40,10 @@ action:
   mode: direction_and_yield   # or direction_only (the paper's exact action space)
   dc_max: 0.05
   yield_max_m: 0.005
+  # The policy's action is a correction added to the classical admittance's below on the same
+  # observation (residual policy learning, session 9): 400k steps on the default ranges reach
+  # 0.99-1.04x its force on seeds 1-3 and hold every robustness row (docs/training.md).
+  residual: classical
 classical:
   direction_gain: 0.02
   lateral_gain_m_per_n: 0.0002

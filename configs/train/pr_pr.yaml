@@ -2,17 +2,12 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pr_pr.yaml
 n_envs: 8
-total_steps: 1200000    # 900k: seeds 1-3 at 1.04x / 1.14x / 1.03x classical; 1.2M: 1.03x / 0.97x / 0.91x (docs/training.md)
+total_steps: 400000     # a correction to the admittance: seeds 1-3 at 0.99x / 1.02x / 1.04x classical (the policy alone: 1.2M, 1.03x / 0.97x / 0.91x)
 seed: 1
-env_overrides:
-  # Beyond the evaluated ranges (issue 12): errors to 28 deg (1.1x the 25.5 deg a user should
-  # expect: at 25.5 deg 0.20 -> 1.00 success), a hand coupling from half to twice the 5 kN/m weld,
-  # friction 0.1-0.6 (docs/training.md). (Before: 16.5 deg, to clear one edge episode.)
-  randomisation:
-    max_error_deg: 28
-    hand_stiffness_scale: [0.5, 2.0]
-  contact:
-    friction: [0.1, 0.6]
+# No env_overrides: as a correction to the admittance (action.residual in the env config) it
+# trains on the default ranges; the law it corrects carries the robustness beyond them (every
+# robustness row holds, 30 deg 1.00). Session 7's policy alone needed errors to 28 deg, hands
+# x0.5-x2 and friction 0.1-0.6, and 1.2M steps (docs/training.md, session 9).
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
   batch_size: 256         # minibatch
