@@ -291,37 +291,9 @@ std::string EnvConfigToYaml(const EnvConfig& c) {
 }
 
 skills::AgentConfig AgentConfigFrom(const EnvConfig& c) {
-  skills::AgentConfig a;
-  a.skill = c.common.skill;
-  a.max_steps = c.common.max_steps;
-  a.step_m = c.common.step_m;
-  a.ramp_steps = c.common.ramp_steps;
-  a.noise_floor_n = c.common.noise_floor_n;
-  a.f_step_n = c.common.f_step_n;
-  a.history_steps = c.common.history_steps;
-  if (a.skill == ContactSkill::kPc1Pc1) {
-    a.target_force_n = c.pc1.target_force_n;
-    a.dn_max_m = c.pc1.dn_max_m;
-    a.f_max = c.pc1.f_max;
-    a.error_integral = c.common.error_integral;
-    a.normal_error = c.common.normal_error;
-  } else {
-    a.direction_only = c.direction.direction_only;
-    a.dc_max = c.direction.dc_max;
-    a.yield_max_m = c.direction.yield_max_m;
-    a.turn_hand = a.skill == ContactSkill::kRvRv;
-  }
-  a.residual_on_classical = c.common.residual_on_classical;
-  if (a.residual_on_classical) {
-    if (a.skill == ContactSkill::kPc1Pc1) {
-      a.pi_kp_m_per_n = c.classical.kp_m_per_n;
-      a.pi_ki_m_per_n = c.classical.ki_m_per_n;
-    } else {
-      a.admittance = {c.classical.direction_gain, c.classical.lateral_gain_m_per_n,
-                      c.classical.dead_band_n};
-    }
-  }
-  return a;
+  // One reader of the agent's keys: the executor's, on the YAML this config writes (a policy
+  // file stores the same text), so the env's agent and the executor's cannot drift apart.
+  return skills::ParseAgentConfig(EnvConfigToYaml(c), c.file.empty() ? "env config" : c.file);
 }
 
 }  // namespace sa::envs

@@ -162,8 +162,8 @@ EnvConfig LoadEnvConfig(const std::string& path, const std::string& termination,
 EnvConfig ParseEnvConfig(const std::string& yaml_text, const std::string& name);
 /// Every key with its resolved value, as YAML.
 std::string EnvConfigToYaml(const EnvConfig& c);
-/// The skill agent's settings of a config (skills/agent.h); skills::ParseAgentConfig of
-/// EnvConfigToYaml(c) gives the same.
+/// The skill agent's settings of a config (skills/agent.h): skills::ParseAgentConfig of
+/// EnvConfigToYaml(c), the reader the executor applies to a policy file's env config.
 skills::AgentConfig AgentConfigFrom(const EnvConfig& c);
 
 }  // namespace sa::envs

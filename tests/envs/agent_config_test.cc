@@ -1,6 +1,6 @@
-// The skill agent's config (skills/agent.h) is the same whether envs/ fills it from its EnvConfig
-// or the executor parses it from the env config stored in a policy file, and the agent's spec is
-// the env's: training and execution agree by construction.
+// The skill agent's config (skills/agent.h) has one reader, skills::ParseAgentConfig: envs/
+// applies it to the YAML its EnvConfig writes, the executor to the env config stored in a policy
+// file. Each setting is the env config's, and the agent's spec is the env's.
 #include <gtest/gtest.h>
 
 #include "envs/env_config.h"
@@ -32,7 +32,36 @@ TEST(AgentConfig, EveryEnvConfigRoundTripsAndNamesTheEnvsSpaces) {
        {"pr_pr", "rv_rv", "pc1_pc1", "pr_pr_direction_only", "rv_rv_direction_only"}) {
     const EnvConfig cfg = LoadEnvConfig(kRoot + "/configs/envs/" + name + ".yaml");
     const skills::AgentConfig a = AgentConfigFrom(cfg);
-    EXPECT_EQ(skills::ParseAgentConfig(EnvConfigToYaml(cfg), name), a) << name;
+    // Each agent setting is the env config's (the agent reads them from the YAML it writes).
+    const CommonConfig& m = cfg.common;
+    EXPECT_EQ(a.skill, m.skill) << name;
+    EXPECT_EQ(a.max_steps, m.max_steps) << name;
+    EXPECT_EQ(a.step_m, m.step_m) << name;
+    EXPECT_EQ(a.ramp_steps, m.ramp_steps) << name;
+    EXPECT_EQ(a.noise_floor_n, m.noise_floor_n) << name;
+    EXPECT_EQ(a.f_step_n, m.f_step_n) << name;
+    EXPECT_EQ(a.history_steps, m.history_steps) << name;
+    EXPECT_EQ(a.residual_on_classical, m.residual_on_classical) << name;
+    if (m.skill == skills::ContactSkill::kPc1Pc1) {
+      EXPECT_EQ(a.target_force_n, cfg.pc1.target_force_n) << name;
+      EXPECT_EQ(a.dn_max_m, cfg.pc1.dn_max_m) << name;
+      EXPECT_EQ(a.f_max, cfg.pc1.f_max) << name;
+      EXPECT_EQ(a.error_integral, m.error_integral) << name;
+      EXPECT_EQ(a.normal_error, m.normal_error) << name;
+      if (m.residual_on_classical) {
+        EXPECT_EQ(a.pi_kp_m_per_n, cfg.classical.kp_m_per_n) << name;
+        EXPECT_EQ(a.pi_ki_m_per_n, cfg.classical.ki_m_per_n) << name;
+      }
+    } else {
+      EXPECT_EQ(a.direction_only, cfg.direction.direction_only) << name;
+      EXPECT_EQ(a.dc_max, cfg.direction.dc_max) << name;
+      EXPECT_EQ(a.yield_max_m, cfg.direction.yield_max_m) << name;
+      if (m.residual_on_classical) {
+        EXPECT_EQ(a.admittance.direction_gain, cfg.classical.direction_gain) << name;
+        EXPECT_EQ(a.admittance.lateral_gain_m_per_n, cfg.classical.lateral_gain_m_per_n) << name;
+        EXPECT_EQ(a.admittance.dead_band_n, cfg.classical.dead_band_n) << name;
+      }
+    }
     EXPECT_EQ(a.turn_hand, cfg.common.skill == skills::ContactSkill::kRvRv) << name;
     const skills::AgentSpec spec = skills::MakeAgentSpec(a);
     const EnvSpec env_spec = MakeEnvs(cfg, 1)[0]->spec();

@@ -195,8 +195,9 @@ TEST(Baselines, AreTheSameLawsInAResidualEnv) {
     auto same = [&](const EvalResult& a, const EvalResult& b, const std::string& what) {
       ASSERT_EQ(a.episodes.size(), b.episodes.size());
       for (size_t i = 0; i < a.episodes.size(); ++i) {
-        if (pc1)  // the direction skills have no force target: their RMSE is NaN
+        if (pc1) {  // the direction skills have no force target: their RMSE is NaN
           EXPECT_DOUBLE_EQ(a.episodes[i].force_rmse_n, b.episodes[i].force_rmse_n) << what << i;
+        }
         EXPECT_DOUBLE_EQ(a.episodes[i].mean_abs_force_n, b.episodes[i].mean_abs_force_n)
             << what << i;
         EXPECT_EQ(a.episodes[i].success, b.episodes[i].success) << what << i;
