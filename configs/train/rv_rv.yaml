@@ -30,6 +30,7 @@ ppo:
   target_kl: 0            # 0: no KL early stop
   normalize_advantage: true
   grad_shards: 2          # fixed: results do not depend on --threads
+  learner_precision: float32  # learner 21 -> 9 s per one-core job; bar and every robustness row kept (docs/training.md)
 policy:
   hidden: [64, 64]
   activation: tanh
