@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/rv_rv.yaml
 n_envs: 8
-total_steps: 600000     # a correction to the admittance (action.residual): 500k 0.84x / 0.97x / 0.86x, a 4x hand 1.33-1.59x; 600k 0.82x / 0.77x / 0.80x, 1.18-1.23x (docs/training.md)
+total_steps: 600000     # a correction to the admittance (action.residual): 500k 0.84x / 0.97x / 0.86x, a 4x hand 1.33-1.59x; 600k 0.82x / 0.77x / 0.80x, 1.18-1.23x; float32 learner 0.88x / 0.77x / 0.81x, 1.21-1.29x (docs/training.md)
 seed: 1
 env_overrides:
   # Beyond the evaluated 15 deg (issue 12): demonstration errors to 22 deg. With the direction cost
