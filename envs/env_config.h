@@ -124,9 +124,10 @@ struct Pc1Pc1Config {
 
 /// The classical baselines' gains (tuned by `skillagent tune`, stored with the search result).
 struct ClassicalConfig {
-  double direction_gain = 0.02;       // dc = k (fhat - (fhat.c) c)
-  double lateral_gain_m_per_n = 1e-4; // dp_lat = g f_perp
-  double dead_band_n = 0.5;
+  // PR-PR / RV-RV's admittance (skills::AdmittanceAction), with its defaults.
+  double direction_gain = skills::AdmittanceGains{}.direction_gain;        // dc = k f_perp / |f|
+  double lateral_gain_m_per_n = skills::AdmittanceGains{}.lateral_gain_m_per_n;  // yield g f_perp
+  double dead_band_n = skills::AdmittanceGains{}.dead_band_n;
   double kp_m_per_n = 2e-4;           // PC1-PC1 PI on d_n
   double ki_m_per_n = 4e-5;
   std::string tuned;                  // the grid search's summary (informational)

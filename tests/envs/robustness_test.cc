@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
 
 #include "envs/baselines.h"
 #include "envs/evaluate.h"
@@ -21,6 +24,22 @@ EnvConfig WithOverride(const char* name, const std::vector<std::string>& sets) {
   for (const auto& s : sets) ov.Set(s, "test");
   return LoadEnvConfig(Config(name), "", ov);
 }
+
+// One episode in two configs that differ in a reward term only: both envs start from one seed
+// and take the same actions, so the caller can assert their observations stay equal (oa, ob).
+struct PairedEnvs {
+  PairedEnvs(const EnvConfig& first, const EnvConfig& second, uint64_t seed)
+      : a(MakeEnvs(first, 1)), b(MakeEnvs(second, 1)), oa(a[0]->spec().obs_dim), ob(oa.size()) {
+    a[0]->Reset(seed, oa.data());
+    b[0]->Reset(seed, ob.data());
+  }
+  std::pair<StepResult, StepResult> Step(const double* action) {
+    const StepResult ra = a[0]->Step(action, oa.data());
+    return {ra, b[0]->Step(action, ob.data())};
+  }
+  std::vector<std::unique_ptr<Env>> a, b;
+  std::vector<double> oa, ob;
+};
 
 // The scale is drawn log-uniformly per episode within its range, and a fixed scale is exact.
 TEST(HandStiffness, DrawnLogUniformlyWithinTheScaleRange) {
@@ -147,19 +166,15 @@ TEST(DirectionCost, ChargesTheEstimatesAngleToTheTrueDirection) {
     EnvConfig plain = WithOverride(skill, {"reward.direction_cost_n_per_deg=0"});
     EnvConfig costly = WithOverride(skill, {"reward.direction_cost_n_per_deg=0.5"});
     ASSERT_EQ(costly.direction.direction_cost_n_per_deg, 0.5);
-    auto a = MakeEnvs(plain, 1), b = MakeEnvs(costly, 1);
-    const int od = a[0]->spec().obs_dim, ad = a[0]->spec().act_dim;
-    std::vector<double> oa(od), ob(od), act(ad, 0.0);
-    a[0]->Reset(11, oa.data());
-    b[0]->Reset(11, ob.data());
+    PairedEnvs p(plain, costly, 11);
+    std::vector<double> act(p.a[0]->spec().act_dim, 0.0);
     double charged = 0;
     for (int t = 0; t < 30; ++t) {
       act[0] = 0.3 * std::sin(0.4 * t);  // turn the estimate about
       act[1] = -0.2;
-      const StepResult ra = a[0]->Step(act.data(), oa.data());
-      const StepResult rb = b[0]->Step(act.data(), ob.data());
-      ASSERT_EQ(oa, ob) << skill << " step " << t;
-      const double angle = b[0]->Metrics().final_dir_error_deg;
+      const auto [ra, rb] = p.Step(act.data());
+      ASSERT_EQ(p.oa, p.ob) << skill << " step " << t;
+      const double angle = p.b[0]->Metrics().final_dir_error_deg;
       ASSERT_GT(angle, 0.0);
       EXPECT_NEAR(ra.reward - rb.reward, 0.5 * angle, 1e-9) << skill << " step " << t;
       charged += ra.reward - rb.reward;
@@ -177,17 +192,12 @@ TEST(TrueNormalReward, MeasuresTheForceAlongTheRealNormal) {
     EnvConfig observed = WithOverride("pc1_pc1", {"thresholds.reward_force_error=normal"});
     EnvConfig real = WithOverride("pc1_pc1", {"thresholds.reward_force_error=true_normal"});
     observed.common.fixed_error_deg = real.common.fixed_error_deg = error_deg;
-    auto a = MakeEnvs(observed, 1), b = MakeEnvs(real, 1);
-    const int od = a[0]->spec().obs_dim;
-    std::vector<double> oa(od), ob(od);
-    a[0]->Reset(3, oa.data());
-    b[0]->Reset(3, ob.data());
+    PairedEnvs p(observed, real, 3);
     double differ = 0;
     for (int t = 0; t < 30; ++t) {
       const double act = 0.2 * std::sin(0.3 * t);
-      const StepResult ra = a[0]->Step(&act, oa.data());
-      const StepResult rb = b[0]->Step(&act, ob.data());
-      ASSERT_EQ(oa, ob) << error_deg << " deg, step " << t;
+      const auto [ra, rb] = p.Step(&act);
+      ASSERT_EQ(p.oa, p.ob) << error_deg << " deg, step " << t;
       if (error_deg == 0) {
         EXPECT_NEAR(ra.reward, rb.reward, 1e-12) << "step " << t;
       }
@@ -206,17 +216,12 @@ TEST(ActionRateCost, ChargesTheChangeOfTheNormalAction) {
   EnvConfig plain = LoadEnvConfig(Config("pc1_pc1"));
   EnvConfig costly = WithOverride("pc1_pc1", {"reward.action_rate_cost=2"});
   ASSERT_EQ(costly.pc1.action_rate_cost, 2.0);
-  auto a = MakeEnvs(plain, 1), b = MakeEnvs(costly, 1);
-  const int od = a[0]->spec().obs_dim;
-  std::vector<double> oa(od), ob(od);
-  a[0]->Reset(3, oa.data());
-  b[0]->Reset(3, ob.data());
+  PairedEnvs p(plain, costly, 3);
   double prev = 0;
   int charged = 0;
   for (double u : {0.1, 0.1, -0.15, 1.5, -0.8, 0.05}) {
-    const StepResult ra = a[0]->Step(&u, oa.data());
-    const StepResult rb = b[0]->Step(&u, ob.data());
-    ASSERT_EQ(oa, ob);
+    const auto [ra, rb] = p.Step(&u);
+    ASSERT_EQ(p.oa, p.ob);
     const double clipped = std::clamp(u, -1.0, 1.0);
     EXPECT_NEAR(ra.reward - rb.reward, 2.0 * std::fabs(clipped - prev), 1e-12) << "u " << u;
     charged += ra.reward != rb.reward;
@@ -233,15 +238,10 @@ TEST(ActionCost, ChargesThePolicysCorrection) {
   ASSERT_TRUE(plain.common.residual_on_classical);
   EnvConfig costly = WithOverride("pc1_pc1", {"reward.action_cost=3"});
   ASSERT_EQ(costly.pc1.action_cost, 3.0);
-  auto a = MakeEnvs(plain, 1), b = MakeEnvs(costly, 1);
-  const int od = a[0]->spec().obs_dim;
-  std::vector<double> oa(od), ob(od);
-  a[0]->Reset(5, oa.data());
-  b[0]->Reset(5, ob.data());
+  PairedEnvs p(plain, costly, 5);
   for (double u : {0.0, 0.2, -0.3, 1.7, 0.0}) {
-    const StepResult ra = a[0]->Step(&u, oa.data());
-    const StepResult rb = b[0]->Step(&u, ob.data());
-    ASSERT_EQ(oa, ob);
+    const auto [ra, rb] = p.Step(&u);
+    ASSERT_EQ(p.oa, p.ob);
     EXPECT_NEAR(ra.reward - rb.reward, 3.0 * std::fabs(std::clamp(u, -1.0, 1.0)), 1e-12) << u;
     ASSERT_FALSE(ra.terminated || ra.truncated);
   }
