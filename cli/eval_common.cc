@@ -23,7 +23,8 @@ bool SameActionBase(const skills::AgentConfig& a, const skills::AgentConfig& b) 
   if (!a.residual_on_classical) return true;
   if (a.skill == skills::ContactSkill::kPc1Pc1)
     return a.pi_kp_m_per_n == b.pi_kp_m_per_n && a.pi_ki_m_per_n == b.pi_ki_m_per_n &&
-           a.dn_max_m == b.dn_max_m;
+           a.dn_max_m == b.dn_max_m && a.correction_dead_zone == b.correction_dead_zone &&
+           a.f_step_n == b.f_step_n;
   return a.admittance == b.admittance && a.dc_max == b.dc_max && a.yield_max_m == b.yield_max_m &&
          a.f_step_n == b.f_step_n;
 }
@@ -32,8 +33,10 @@ std::string DescribeActionBase(const skills::AgentConfig& a) {
   if (!a.residual_on_classical) return "action.residual: none";
   char text[200];
   if (a.skill == skills::ContactSkill::kPc1Pc1)
-    std::snprintf(text, sizeof text, "action.residual: classical (kp %g m/N, ki %g m/N, dn_max %g m)",
-                  a.pi_kp_m_per_n, a.pi_ki_m_per_n, a.dn_max_m);
+    std::snprintf(text, sizeof text,
+                  "action.residual: classical (kp %g m/N, ki %g m/N, dn_max %g m, correction dead "
+                  "zone %g, f_step %g N)",
+                  a.pi_kp_m_per_n, a.pi_ki_m_per_n, a.dn_max_m, a.correction_dead_zone, a.f_step_n);
   else
     std::snprintf(text, sizeof text,
                   "action.residual: classical (direction gain %g, lateral gain %g m/N, dead band "

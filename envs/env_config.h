@@ -101,6 +101,8 @@ struct RvRvConfig {
 struct Pc1Pc1Config {
   double target_force_n = 10;   // f_c
   double dn_max_m = 0.003;      // displacement along the observed normal at action 1
+  // With action.residual: the correction's dead zone in action units (skills::AgentConfig). 0: none.
+  double correction_dead_zone = 0;
   int f_max = 15;               // overforce when floor(|df|/f_step) > f_max (paper's f_max)
   // The force error the reward and the f_max test measure: "normal_floor" floor(|F-u - f_c| /
   // f_step), the paper's f_desk of the force its text says the skill controls (section 4.3);

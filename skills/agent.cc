@@ -161,6 +161,7 @@ AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::stri
     if (c.skill == ContactSkill::kPc1Pc1) {
       c.pi_kp_m_per_n = cl.Double("kp_m_per_n", c.pi_kp_m_per_n, 0, 0.01);
       c.pi_ki_m_per_n = cl.Double("ki_m_per_n", c.pi_ki_m_per_n, 0, 0.01);
+      c.correction_dead_zone = act.Double("correction_dead_zone", c.correction_dead_zone, 0, 1);
     } else {
       AdmittanceGains& g = c.admittance;
       g.direction_gain = cl.Double("direction_gain", g.direction_gain, 0, 1);
@@ -246,9 +247,12 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
   if (s->wipe) {
     // PC1-PC1: the tangent step along d plus the policy's d_n along the observed normal.
     double dn = a[0] * cfg.dn_max_m;
-    if (cfg.residual_on_classical)
+    if (cfg.residual_on_classical) {
+      const double shrunk = std::max(std::fabs(a[0]) - cfg.correction_dead_zone, 0.0);
+      dn = std::copysign(shrunk, a[0]) * cfg.dn_max_m;
       dn = std::clamp(s->pi.Step(ObservedNormalError(cfg.f_step_n, s->last_obs.data())) + dn,
                       -cfg.dn_max_m, cfg.dn_max_m);
+    }
     m.p_to = s->p_cmd + len * s->d + dn * s->n;
     m.q_to = s->q_cmd;
   } else {

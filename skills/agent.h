@@ -84,6 +84,10 @@ struct AgentConfig {
   /// admittance (AdmittanceAction with `admittance`), so training starts from a law that holds.
   bool residual_on_classical = false;
   double pi_kp_m_per_n = 0, pi_ki_m_per_n = 0;  ///< PC1-PC1's base
+  /// PC1-PC1 with residual_on_classical: the correction's dead zone z (in action units): the
+  /// applied correction is sign(a) max(|a| - z, 0), so the network's small biases where the PI
+  /// settles are exactly zero. 0: the correction as given.
+  double correction_dead_zone = 0;
   AdmittanceGains admittance;                    ///< PR-PR / RV-RV's base
 
   friend bool operator==(const AgentConfig&, const AgentConfig&) = default;
@@ -180,7 +184,7 @@ void BeginEpisode(const AgentConfig& cfg, const Eigen::Vector3d& p_start,
 ///   FromTwoVectors(c_t, c_{t+1}) about the grasp centre (section 4.3).
 /// - PC1-PC1: the hand steps StepLength along d plus dn_max_m a[0] along n; with
 ///   residual_on_classical plus the PI's d_n on the current observation, the sum clamped to
-///   +-dn_max_m.
+///   +-dn_max_m; the policy's part shrunk by correction_dead_zone first.
 /// - PR-PR, RV-RV with residual_on_classical: a is first replaced by clip(a + the admittance's
 ///   action on the current observation, -1, 1).
 AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState* state);

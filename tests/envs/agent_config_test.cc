@@ -45,6 +45,8 @@ TEST(AgentConfig, EveryEnvConfigRoundTripsAndNamesTheEnvsSpaces) {
     if (m.skill == skills::ContactSkill::kPc1Pc1) {
       EXPECT_EQ(a.target_force_n, cfg.pc1.target_force_n) << name;
       EXPECT_EQ(a.dn_max_m, cfg.pc1.dn_max_m) << name;
+      EXPECT_EQ(a.correction_dead_zone, m.residual_on_classical ? cfg.pc1.correction_dead_zone : 0)
+          << name;
       EXPECT_EQ(a.f_max, cfg.pc1.f_max) << name;
       EXPECT_EQ(a.error_integral, m.error_integral) << name;
       EXPECT_EQ(a.normal_error, m.normal_error) << name;

@@ -190,6 +190,35 @@ TEST(Agent, ResidualWipeAddsThePiLawToThePolicysCorrection) {
   EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), 0.25 * 0.003, 1e-15);
 }
 
+// The correction's dead zone z: a correction |a| <= z leaves the PI's d_n alone, a larger one is
+// applied less z (continuous at the edge), with either sign; the history keeps the policy's a.
+TEST(Agent, ResidualWipeCorrectionHasADeadZone) {
+  AgentConfig cfg = Wipe();
+  cfg.residual_on_classical = true;
+  cfg.pi_kp_m_per_n = 2e-4;
+  cfg.history_steps = 1;
+  cfg.correction_dead_zone = 0.1;
+  AgentConfig pi_only = cfg;
+  pi_only.correction_dead_zone = 0;
+  Demonstration demo;
+  demo.normal = Vector3d::UnitZ();
+  demo.wipe_direction = Vector3d::UnitX();
+  const double pi = 2e-4 * -10.5;  // at rest the observed error is -10.5 N
+  for (const double a : {0.0, 0.05, -0.1, 0.3, -0.3}) {
+    AgentState s, p;
+    Begin(cfg, demo, &s);
+    Begin(pi_only, demo, &p);
+    const double shrunk = std::fabs(a) <= 0.1 ? 0.0 : std::copysign(std::fabs(a) - 0.1, a);
+    const AgentMove m = DecodeAction(cfg, &a, &s);
+    const AgentMove ref = DecodeAction(pi_only, &shrunk, &p);
+    EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), pi + shrunk * 0.003, 1e-15) << a;
+    ExpectNear(m.p_to, ref.p_to);
+    std::vector<double> obs(MakeAgentSpec(cfg).obs_dim);
+    Observe(cfg, Vector3d(0, 0, 10), &s, obs.data());
+    EXPECT_DOUBLE_EQ(obs[10 + 10], a);  // the history's action: the policy's own
+  }
+}
+
 // The admittance (the PR-PR / RV-RV classical law) turns the motion along the force the
 // constraint exerts and yields to it: dc = k f_perp / |f|, yield = g f_perp on the force the
 // observation allows (its bin's centre), nothing inside the dead band.
