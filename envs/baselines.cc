@@ -67,13 +67,18 @@ class ForcePi : public Controller {
 /// In a residual env (action.residual: classical) the agent adds the classical law's action to
 /// every action it is given, so a baseline acts as the correction (its action - the classical
 /// law's on the same observation): the classical law is the zero correction, open-loop cancels
-/// it, and each gives the episodes it gives in the plain env.
+/// it, and each gives the episodes it gives in the plain env. Through the wipe's correction dead
+/// zone the action is the one whose dead-zoned correction is that difference.
 class AsCorrection : public Controller {
  public:
-  AsCorrection(std::unique_ptr<Controller> law, std::unique_ptr<Controller> base, int act_dim)
-      : law_(std::move(law)), base_(std::move(base)), act_dim_(act_dim) {}
+  AsCorrection(std::unique_ptr<Controller> law, std::unique_ptr<Controller> base, int act_dim,
+               double dead_zone)
+      : law_(std::move(law)), base_(std::move(base)), act_dim_(act_dim), dead_zone_(dead_zone) {}
   AsCorrection(const AsCorrection& o)
-      : law_(o.law_->Clone()), base_(o.base_->Clone()), act_dim_(o.act_dim_) {}
+      : law_(o.law_->Clone()),
+        base_(o.base_->Clone()),
+        act_dim_(o.act_dim_),
+        dead_zone_(o.dead_zone_) {}
   std::string name() const override { return law_->name(); }
   void Reset() override {
     law_->Reset();
@@ -83,7 +88,8 @@ class AsCorrection : public Controller {
     double base[6];
     law_->Act(obs, action);
     base_->Act(obs, base);
-    for (int i = 0; i < act_dim_; ++i) action[i] = std::clamp(action[i] - base[i], -1.0, 1.0);
+    for (int i = 0; i < act_dim_; ++i)
+      action[i] = skills::ActionForDeadZoned(std::clamp(action[i] - base[i], -1.0, 1.0), dead_zone_);
   }
   std::unique_ptr<Controller> Clone() const override {
     return std::make_unique<AsCorrection>(*this);
@@ -92,6 +98,7 @@ class AsCorrection : public Controller {
  private:
   std::unique_ptr<Controller> law_, base_;
   int act_dim_;
+  double dead_zone_;
 };
 
 std::unique_ptr<Controller> MakeLaw(const std::string& name, const EnvConfig& cfg, int act_dim) {
@@ -112,7 +119,9 @@ std::unique_ptr<Controller> MakeBaseline(const std::string& name, const EnvConfi
   const int act_dim = pc1 ? 1 : (cfg.direction.direction_only ? 3 : 6);
   std::unique_ptr<Controller> law = MakeLaw(name, cfg, act_dim);
   if (!cfg.common.residual_on_classical) return law;
-  return std::make_unique<AsCorrection>(std::move(law), MakeLaw("classical", cfg, act_dim), act_dim);
+  const double dead_zone = pc1 ? cfg.pc1.correction_dead_zone : 0.0;
+  return std::make_unique<AsCorrection>(std::move(law), MakeLaw("classical", cfg, act_dim), act_dim,
+                                        dead_zone);
 }
 
 }  // namespace sa::envs

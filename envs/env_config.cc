@@ -156,7 +156,7 @@ void Fields(F& f, EnvConfig& c) {
   f.Section("action", [&] {
     if (pc1) {
       f.Num("dn_max_m", c.pc1.dn_max_m, 1e-6, 0.05);
-      f.Num("correction_dead_zone", c.pc1.correction_dead_zone, 0, 1);
+      f.Num("correction_dead_zone", c.pc1.correction_dead_zone, 0, 0.9);
     } else {
       f.Flag("mode", c.direction.direction_only, "direction_and_yield", "direction_only");
       f.Num("dc_max", c.direction.dc_max, 1e-6, 1);

@@ -92,6 +92,14 @@ void AdmittanceAction(const AgentConfig& cfg, const AdmittanceGains& g, const do
     action[3 + i] = cfg.yield_max_m > 0 ? std::clamp(lat[i] / cfg.yield_max_m, -1.0, 1.0) : 0.0;
 }
 
+double DeadZoned(double a, double z) {
+  return std::copysign(std::max(std::fabs(a) - z, 0.0) / (1 - z), a);
+}
+
+double ActionForDeadZoned(double c, double z) {
+  return c == 0 ? 0.0 : std::copysign(z + std::fabs(c) * (1 - z), c);
+}
+
 double ObservedNormalError(double f_step_n, const double* obs) {
   const Vector3d u(obs[6], obs[7], obs[8]);
   if (u.squaredNorm() < 0.5) return 0;
@@ -161,7 +169,7 @@ AgentConfig ParseAgentConfig(const std::string& env_config_yaml, const std::stri
     if (c.skill == ContactSkill::kPc1Pc1) {
       c.pi_kp_m_per_n = cl.Double("kp_m_per_n", c.pi_kp_m_per_n, 0, 0.01);
       c.pi_ki_m_per_n = cl.Double("ki_m_per_n", c.pi_ki_m_per_n, 0, 0.01);
-      c.correction_dead_zone = act.Double("correction_dead_zone", c.correction_dead_zone, 0, 1);
+      c.correction_dead_zone = act.Double("correction_dead_zone", c.correction_dead_zone, 0, 0.9);
     } else {
       AdmittanceGains& g = c.admittance;
       g.direction_gain = cl.Double("direction_gain", g.direction_gain, 0, 1);
@@ -248,8 +256,7 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
     // PC1-PC1: the tangent step along d plus the policy's d_n along the observed normal.
     double dn = a[0] * cfg.dn_max_m;
     if (cfg.residual_on_classical) {
-      const double shrunk = std::max(std::fabs(a[0]) - cfg.correction_dead_zone, 0.0);
-      dn = std::copysign(shrunk, a[0]) * cfg.dn_max_m;
+      dn = DeadZoned(a[0], cfg.correction_dead_zone) * cfg.dn_max_m;
       dn = std::clamp(s->pi.Step(ObservedNormalError(cfg.f_step_n, s->last_obs.data())) + dn,
                       -cfg.dn_max_m, cfg.dn_max_m);
     }

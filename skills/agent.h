@@ -84,8 +84,8 @@ struct AgentConfig {
   /// admittance (AdmittanceAction with `admittance`), so training starts from a law that holds.
   bool residual_on_classical = false;
   double pi_kp_m_per_n = 0, pi_ki_m_per_n = 0;  ///< PC1-PC1's base
-  /// PC1-PC1 with residual_on_classical: the correction's dead zone z (in action units): the
-  /// applied correction is sign(a) max(|a| - z, 0), so the network's small biases where the PI
+  /// PC1-PC1 with residual_on_classical: the correction's dead zone z in [0, 1) (action units):
+  /// the applied correction is DeadZoned(a, z), so the network's small outputs where the PI
   /// settles are exactly zero. 0: the correction as given.
   double correction_dead_zone = 0;
   AdmittanceGains admittance;                    ///< PR-PR / RV-RV's base
@@ -117,6 +117,12 @@ struct WipePi {
 /// Writes 3 values (direction_only) or 6.
 void AdmittanceAction(const AgentConfig& cfg, const AdmittanceGains& gains, const double* obs,
                       double* action);
+
+/// The correction a policy action a in [-1, 1] applies through a dead zone z in [0, 1):
+/// sign(a) max(|a| - z, 0) / (1 - z), zero for |a| <= z and the whole of [-1, 1] still reached.
+double DeadZoned(double a, double z);
+/// Its inverse: the action in [-1, 1] whose DeadZoned correction is c in [-1, 1] (0 for c = 0).
+double ActionForDeadZoned(double c, double z);
 
 /// The normal force error F-u - f_c a PC1-PC1 observation [n, d, df/|df|, f_desk, ...] encodes:
 /// (df/|df|).n (f_desk + 1/2) f_step, 0 when df is below the noise floor (zero unit vector).
@@ -184,7 +190,7 @@ void BeginEpisode(const AgentConfig& cfg, const Eigen::Vector3d& p_start,
 ///   FromTwoVectors(c_t, c_{t+1}) about the grasp centre (section 4.3).
 /// - PC1-PC1: the hand steps StepLength along d plus dn_max_m a[0] along n; with
 ///   residual_on_classical plus the PI's d_n on the current observation, the sum clamped to
-///   +-dn_max_m; the policy's part shrunk by correction_dead_zone first.
+///   +-dn_max_m; the policy's part DeadZoned by correction_dead_zone first.
 /// - PR-PR, RV-RV with residual_on_classical: a is first replaced by clip(a + the admittance's
 ///   action on the current observation, -1, 1).
 AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState* state);

@@ -170,8 +170,8 @@ TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
 }
 
 // In a residual env (action.residual: classical) the baselines act as corrections to the
-// classical law the agent adds: every baseline gives the plain env's episodes exactly, and a zero
-// correction is the classical law, not open loop.
+// classical law the agent adds (through the wipe's correction dead zone): every baseline gives the
+// plain env's episodes (to rounding), and a zero correction is the classical law, not open loop.
 TEST(Baselines, AreTheSameLawsInAResidualEnv) {
   struct Zero : policies::Controller {
     explicit Zero(int n) : n(n) {}
@@ -188,17 +188,22 @@ TEST(Baselines, AreTheSameLawsInAResidualEnv) {
     EnvConfig residual = plain;
     residual.common.residual_on_classical = true;
     const bool pc1 = plain.common.skill == skills::ContactSkill::kPc1Pc1;
+    if (pc1) residual.pc1.correction_dead_zone = 0.15;  // the baselines act through it too
     EvalOptions o;
     o.episodes = pc1 ? 12 : 6;
     o.threads = 2;
     o.seed = 7;
+    // Equal up to rounding: the correction and its dead zone's inverse are a few more roundings of
+    // the same d_n (1e-12 N is far below any difference between laws).
+    constexpr double kRounding = 1e-12;
     auto same = [&](const EvalResult& a, const EvalResult& b, const std::string& what) {
       ASSERT_EQ(a.episodes.size(), b.episodes.size());
       for (size_t i = 0; i < a.episodes.size(); ++i) {
         if (pc1) {  // the direction skills have no force target: their RMSE is NaN
-          EXPECT_DOUBLE_EQ(a.episodes[i].force_rmse_n, b.episodes[i].force_rmse_n) << what << i;
+          EXPECT_NEAR(a.episodes[i].force_rmse_n, b.episodes[i].force_rmse_n, kRounding)
+              << what << i;
         }
-        EXPECT_DOUBLE_EQ(a.episodes[i].mean_abs_force_n, b.episodes[i].mean_abs_force_n)
+        EXPECT_NEAR(a.episodes[i].mean_abs_force_n, b.episodes[i].mean_abs_force_n, kRounding)
             << what << i;
         EXPECT_EQ(a.episodes[i].success, b.episodes[i].success) << what << i;
       }

@@ -191,7 +191,8 @@ TEST(Agent, ResidualWipeAddsThePiLawToThePolicysCorrection) {
 }
 
 // The correction's dead zone z: a correction |a| <= z leaves the PI's d_n alone, a larger one is
-// applied less z (continuous at the edge), with either sign; the history keeps the policy's a.
+// applied as (|a| - z) / (1 - z) with its sign (continuous at the edge, 1 still 1); the history
+// keeps the policy's a; ActionForDeadZoned inverts it.
 TEST(Agent, ResidualWipeCorrectionHasADeadZone) {
   AgentConfig cfg = Wipe();
   cfg.residual_on_classical = true;
@@ -204,14 +205,17 @@ TEST(Agent, ResidualWipeCorrectionHasADeadZone) {
   demo.normal = Vector3d::UnitZ();
   demo.wipe_direction = Vector3d::UnitX();
   const double pi = 2e-4 * -10.5;  // at rest the observed error is -10.5 N
-  for (const double a : {0.0, 0.05, -0.1, 0.3, -0.3}) {
+  for (const double a : {0.0, 0.05, -0.1, 0.3, -0.3, 1.0}) {
     AgentState s, p;
     Begin(cfg, demo, &s);
     Begin(pi_only, demo, &p);
-    const double shrunk = std::fabs(a) <= 0.1 ? 0.0 : std::copysign(std::fabs(a) - 0.1, a);
+    const double shrunk = std::fabs(a) <= 0.1 ? 0.0 : std::copysign((std::fabs(a) - 0.1) / 0.9, a);
+    EXPECT_DOUBLE_EQ(DeadZoned(a, 0.1), shrunk) << a;
+    if (shrunk != 0) EXPECT_DOUBLE_EQ(ActionForDeadZoned(shrunk, 0.1), a) << a;
     const AgentMove m = DecodeAction(cfg, &a, &s);
     const AgentMove ref = DecodeAction(pi_only, &shrunk, &p);
-    EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), pi + shrunk * 0.003, 1e-15) << a;
+    EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), std::max(pi + shrunk * 0.003, -0.003), 1e-15)
+        << a;
     ExpectNear(m.p_to, ref.p_to);
     std::vector<double> obs(MakeAgentSpec(cfg).obs_dim);
     Observe(cfg, Vector3d(0, 0, 10), &s, obs.data());
