@@ -93,11 +93,11 @@ void AdmittanceAction(const AgentConfig& cfg, const AdmittanceGains& g, const do
 }
 
 double DeadZoned(double a, double z) {
-  return std::copysign(std::max(std::fabs(a) - z, 0.0) / (1 - z), a);
+  return std::clamp(std::copysign(std::max(std::fabs(a) - z, 0.0), a), -1.0, 1.0);
 }
 
 double ActionForDeadZoned(double c, double z) {
-  return c == 0 ? 0.0 : std::copysign(z + std::fabs(c) * (1 - z), c);
+  return c == 0 ? 0.0 : std::copysign(std::fabs(c) + z, c);
 }
 
 double ObservedNormalError(double f_step_n, const double* obs) {
@@ -256,7 +256,8 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
     // PC1-PC1: the tangent step along d plus the policy's d_n along the observed normal.
     double dn = a[0] * cfg.dn_max_m;
     if (cfg.residual_on_classical) {
-      dn = DeadZoned(a[0], cfg.correction_dead_zone) * cfg.dn_max_m;
+      // The dead zone acts on the action as given, so every correction in [-1, 1] is reachable.
+      dn = DeadZoned(action[0], cfg.correction_dead_zone) * cfg.dn_max_m;
       dn = std::clamp(s->pi.Step(ObservedNormalError(cfg.f_step_n, s->last_obs.data())) + dn,
                       -cfg.dn_max_m, cfg.dn_max_m);
     }

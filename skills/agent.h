@@ -84,9 +84,9 @@ struct AgentConfig {
   /// admittance (AdmittanceAction with `admittance`), so training starts from a law that holds.
   bool residual_on_classical = false;
   double pi_kp_m_per_n = 0, pi_ki_m_per_n = 0;  ///< PC1-PC1's base
-  /// PC1-PC1 with residual_on_classical: the correction's dead zone z in [0, 1) (action units):
-  /// the applied correction is DeadZoned(a, z), so the network's small outputs where the PI
-  /// settles are exactly zero. 0: the correction as given.
+  /// PC1-PC1 with residual_on_classical: the correction's dead zone z in [0, 0.9] (action
+  /// units): the applied correction is DeadZoned(a, z), so the network's small outputs where the
+  /// PI settles are exactly zero. 0: the correction as given.
   double correction_dead_zone = 0;
   AdmittanceGains admittance;                    ///< PR-PR / RV-RV's base
 
@@ -118,10 +118,12 @@ struct WipePi {
 void AdmittanceAction(const AgentConfig& cfg, const AdmittanceGains& gains, const double* obs,
                       double* action);
 
-/// The correction a policy action a in [-1, 1] applies through a dead zone z in [0, 1):
-/// sign(a) max(|a| - z, 0) / (1 - z), zero for |a| <= z and the whole of [-1, 1] still reached.
+/// The correction an action a (as given, before the [-1, 1] clip) applies through a dead zone z:
+/// sign(a) max(|a| - z, 0) clipped to [-1, 1], zero for |a| <= z. A policy's action in [-1, 1]
+/// reaches 1 - z; ActionForDeadZoned's (a baseline's, up to 1 + z) reaches all of [-1, 1].
 double DeadZoned(double a, double z);
-/// Its inverse: the action in [-1, 1] whose DeadZoned correction is c in [-1, 1] (0 for c = 0).
+/// Its inverse: the action whose DeadZoned correction is c in [-1, 1], sign(c) (|c| + z) (0 for
+/// c = 0).
 double ActionForDeadZoned(double c, double z);
 
 /// The normal force error F-u - f_c a PC1-PC1 observation [n, d, df/|df|, f_desk, ...] encodes:

@@ -191,8 +191,8 @@ TEST(Agent, ResidualWipeAddsThePiLawToThePolicysCorrection) {
 }
 
 // The correction's dead zone z: a correction |a| <= z leaves the PI's d_n alone, a larger one is
-// applied as (|a| - z) / (1 - z) with its sign (continuous at the edge, 1 still 1); the history
-// keeps the policy's a; ActionForDeadZoned inverts it.
+// applied as |a| - z with its sign (continuous at the edge); the history keeps the policy's
+// clipped a; ActionForDeadZoned inverts it, reaching a full correction from beyond 1.
 TEST(Agent, ResidualWipeCorrectionHasADeadZone) {
   AgentConfig cfg = Wipe();
   cfg.residual_on_classical = true;
@@ -205,11 +205,13 @@ TEST(Agent, ResidualWipeCorrectionHasADeadZone) {
   demo.normal = Vector3d::UnitZ();
   demo.wipe_direction = Vector3d::UnitX();
   const double pi = 2e-4 * -10.5;  // at rest the observed error is -10.5 N
+  EXPECT_DOUBLE_EQ(DeadZoned(ActionForDeadZoned(1.0, 0.1), 0.1), 1.0);
+  EXPECT_DOUBLE_EQ(DeadZoned(1.5, 0.1), 1.0);
   for (const double a : {0.0, 0.05, -0.1, 0.3, -0.3, 1.0}) {
     AgentState s, p;
     Begin(cfg, demo, &s);
     Begin(pi_only, demo, &p);
-    const double shrunk = std::fabs(a) <= 0.1 ? 0.0 : std::copysign((std::fabs(a) - 0.1) / 0.9, a);
+    const double shrunk = std::fabs(a) <= 0.1 ? 0.0 : std::copysign(std::fabs(a) - 0.1, a);
     EXPECT_DOUBLE_EQ(DeadZoned(a, 0.1), shrunk) << a;
     if (shrunk != 0) EXPECT_DOUBLE_EQ(ActionForDeadZoned(shrunk, 0.1), a) << a;
     const AgentMove m = DecodeAction(cfg, &a, &s);
