@@ -53,12 +53,17 @@ action:
   # disturbance (a drifting normal, the network's own bias) is rejected. The baselines act as
   # corrections too: classical is the zero correction, open loop cancels the PI.
   residual: classical
+  # The correction applied is sign(a) max(|a| - 0.15, 0): the network's small outputs where the
+  # PI settles (a 0.03 bias is 0.1 mm per step, ~0.2 N) are exactly zero, so the PI's integral
+  # holds f_c alone there. With action_cost 2, seeds 1-3: settled RMSE 0.179 / 0.225 / 0.235 ->
+  # 0.192 / 0.193 / 0.196 N (PI 0.208) and RMSE 0.99-1.04x -> 0.97-0.99x the PI's
+  # (docs/training.md, session 10).
+  correction_dead_zone: 0.15
 reward:
-  # - 5 |a_t|: the correction's price. It is spent where it pays (the first steps' transient) and
-  # left at zero where the PI's integral settles the force: 200k steps, seeds 1-3, settled RMSE
-  # 0.200 / 0.272 / 0.258 -> 0.179 / 0.225 / 0.235 N (PI 0.208), a 4x stiffer hand 1.37-2.20x ->
-  # 0.91-1.07x the PI's RMSE (docs/training.md, session 9).
-  action_cost: 5
+  # - 2 |a_t|: the correction's price, spent where it pays (the first steps' transient). Without
+  # the dead zone 5 was best (settled 0.179-0.235 N); with it 2 (1: 0.199-0.221 N, 0: 0.203-0.213
+  # N, 5: 0.189-0.208 N at RMSE 0.99-1.02x; docs/training.md, session 10).
+  action_cost: 2
 classical:
   kp_m_per_n: 0.0002
   ki_m_per_n: 2e-05
