@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pr_pr.yaml
 n_envs: 8
-total_steps: 400000     # a correction to the admittance: seeds 1-3 at 0.99x / 1.02x / 1.04x classical (the policy alone: 1.2M, 1.03x / 0.97x / 0.91x)
+total_steps: 400000     # a correction to the admittance: seeds 1-3 at 0.99x / 0.99x / 1.02x classical (the policy alone: 1.2M, 1.03x / 0.97x / 0.91x)
 seed: 1
 # No env_overrides: as a correction to the admittance (action.residual in the env config) it
 # trains on the default ranges; the law it corrects carries the robustness beyond them (every
@@ -23,6 +23,9 @@ ppo:
   target_kl: 0            # 0: no KL early stop
   normalize_advantage: true
   grad_shards: 2          # fixed: results do not depend on --threads
+  # The float32 learner (session 10): 0.99x / 0.99x / 1.02x classical on seeds 1-3 (float64 0.99x /
+  # 1.02x / 1.04x), every robustness row kept; learner 15-17 -> 5.5-6.6 s per one-core job.
+  learner_precision: float32
 policy:
   hidden: [64, 64]        # 128-128 no better on the wide ranges (0.96 N vs 0.95 N), 4x the Act time
   activation: tanh
