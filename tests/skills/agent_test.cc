@@ -213,7 +213,9 @@ TEST(Agent, ResidualWipeCorrectionHasADeadZone) {
     Begin(pi_only, demo, &p);
     const double shrunk = std::fabs(a) <= 0.1 ? 0.0 : std::copysign(std::fabs(a) - 0.1, a);
     EXPECT_DOUBLE_EQ(DeadZoned(a, 0.1), shrunk) << a;
-    if (shrunk != 0) EXPECT_DOUBLE_EQ(ActionForDeadZoned(shrunk, 0.1), a) << a;
+    if (shrunk != 0) {
+      EXPECT_DOUBLE_EQ(ActionForDeadZoned(shrunk, 0.1), a) << a;
+    }
     const AgentMove m = DecodeAction(cfg, &a, &s);
     const AgentMove ref = DecodeAction(pi_only, &shrunk, &p);
     EXPECT_NEAR((m.p_to - m.p_from).dot(demo.normal), std::max(pi + shrunk * 0.003, -0.003), 1e-15)
