@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pc1_pc1.yaml
 n_envs: 8
-total_steps: 200000    # 24.4 s on 2 threads (median of 3, session 10; session 9 19.9 s on a faster day) (session 8: 600k, 72.6 s; settled 0.25-0.31 N, docs/training.md)
+total_steps: 200000    # 24.4 s on 2 threads (median of 3, session 10; session 9's config took 19.9 s on a faster day) (session 8: 600k, 72.6 s; settled 0.25-0.31 N, docs/training.md)
 seed: 1
 env_overrides:
   # Beyond the evaluated ranges (issue 12): errors to 18 deg (1.8x the evaluated 10 deg), a hand
