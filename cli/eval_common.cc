@@ -21,12 +21,11 @@ namespace {
 bool SameActionBase(const skills::AgentConfig& a, const skills::AgentConfig& b) {
   if (a.residual_on_classical != b.residual_on_classical) return false;
   if (!a.residual_on_classical) return true;
+  if (a.f_step_n != b.f_step_n) return false;  // both laws read the force bins
   if (a.skill == skills::ContactSkill::kPc1Pc1)
     return a.pi_kp_m_per_n == b.pi_kp_m_per_n && a.pi_ki_m_per_n == b.pi_ki_m_per_n &&
-           a.dn_max_m == b.dn_max_m && a.correction_dead_zone == b.correction_dead_zone &&
-           a.f_step_n == b.f_step_n;
-  return a.admittance == b.admittance && a.dc_max == b.dc_max && a.yield_max_m == b.yield_max_m &&
-         a.f_step_n == b.f_step_n;
+           a.dn_max_m == b.dn_max_m && a.correction_dead_zone == b.correction_dead_zone;
+  return a.admittance == b.admittance && a.dc_max == b.dc_max && a.yield_max_m == b.yield_max_m;
 }
 
 std::string DescribeActionBase(const skills::AgentConfig& a) {

@@ -253,14 +253,13 @@ AgentMove DecodeAction(const AgentConfig& cfg, const double* action, AgentState*
   m.step_m = StepLength(cfg, s->t);
   const double len = m.step_m;
   if (s->wipe) {
-    // PC1-PC1: the tangent step along d plus the policy's d_n along the observed normal.
-    double dn = a[0] * cfg.dn_max_m;
-    if (cfg.residual_on_classical) {
-      // The dead zone acts on the action as given, so every correction in [-1, 1] is reachable.
-      dn = DeadZoned(action[0], cfg.correction_dead_zone) * cfg.dn_max_m;
+    // PC1-PC1: the tangent step along d plus the policy's d_n along the observed normal. The
+    // dead zone (0 without the residual: the clipped action) acts on the action as given, so
+    // every correction in [-1, 1] is reachable.
+    double dn = DeadZoned(action[0], cfg.correction_dead_zone) * cfg.dn_max_m;
+    if (cfg.residual_on_classical)
       dn = std::clamp(s->pi.Step(ObservedNormalError(cfg.f_step_n, s->last_obs.data())) + dn,
                       -cfg.dn_max_m, cfg.dn_max_m);
-    }
     m.p_to = s->p_cmd + len * s->d + dn * s->n;
     m.q_to = s->q_cmd;
   } else {

@@ -24,7 +24,7 @@ ppo:
   normalize_advantage: true
   grad_shards: 2          # fixed: results do not depend on --threads
   # The float32 learner (session 10): 0.99x / 0.99x / 1.02x classical on seeds 1-3 (float64 0.99x /
-  # 1.02x / 1.04x), every robustness row kept; learner 15-17 -> 5.5-6.6 s per one-core job.
+  # 1.02x / 1.04x), every robustness row kept; learner 11.8-19.8 -> 4.7-6.0 s on 2 threads.
   learner_precision: float32
 policy:
   hidden: [64, 64]        # 128-128 no better on the wide ranges (0.96 N vs 0.95 N), 4x the Act time
