@@ -9,7 +9,8 @@
 # PARITY_OUT (default /tmp/parity) holds before/ and after/. Eval JSONs must match exactly (they
 # have no timing fields); training: summary.json without its timing fields and with the run
 # folder's path normalised, progress.csv without time/fps and time/time_elapsed, the
-# checkpoints record by record without run/wall_s, run/rollout_s and run/learn_s. Exit 0: identical.
+# checkpoints record by record without run/wall_s, run/rollout_s, run/learn_s and run/eval_s.
+# Exit 0: identical.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -70,7 +71,7 @@ run_side() {
 normalise_run() {
   local run="$1" dst="$2"
   mkdir -p "$dst"
-  jq -S --arg dir "$run" 'del(.wall_s, .steps_per_s, .rollout_s, .learn_s, .env_steps_per_s,
+  jq -S --arg dir "$run" 'del(.wall_s, .steps_per_s, .rollout_s, .learn_s, .eval_s, .env_steps_per_s,
         .learner_samples_per_s) | walk(if type == "string" then sub($dir; "RUN") else . end)' \
     "$run/summary.json" >"$dst/summary.json"
   cut -d, -f3,4 --complement "$run/progress.csv" >"$dst/progress.csv"
@@ -82,7 +83,7 @@ normalise_run() {
 ckpt_equal() {
   python3 - "$1" "$2" <<'PY'
 import struct, sys
-TIMING = {"run/wall_s", "run/rollout_s", "run/learn_s"}
+TIMING = {"run/wall_s", "run/rollout_s", "run/learn_s", "run/eval_s"}
 def records(path):
     b = open(path, "rb").read()
     assert b[:8] == b"SAPPOCKP", path

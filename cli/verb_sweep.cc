@@ -115,11 +115,13 @@ nlohmann::json ReadSummary(const fs::path& dir) {
 }
 
 // A finished job: its summary.json says it ran to its budget uninterrupted, for this very config
-// (config.yaml unchanged): it is not rerun.
+// (config.yaml's settings unchanged; a key added since, at its default, is no change): it is not
+// rerun.
 bool Finished(const Job& job) {
   const fs::path d(job.run_dir);
   if (!fs::exists(d / "summary.json") || !fs::exists(d / "config.yaml")) return false;
-  if (ReadFile((d / "config.yaml").string()) != job.cfg.ToYaml()) return false;
+  const std::string saved = (d / "config.yaml").string();
+  if (ppo::CanonicalTrainYaml(ReadFile(saved), saved) != job.cfg.ToYaml()) return false;
   const nlohmann::json s = ReadSummary(d);
   return s.value("interrupted", true) == false &&
          s.value("total_steps", int64_t{0}) >= job.cfg.total_steps;

@@ -183,8 +183,9 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   Trainer trainer(cfg, make_envs, opt.threads, &dist);
   trainer.set_metadata(train_yaml, opt.env_config_yaml, opt.version);
   double best_eval = -std::numeric_limits<double>::infinity();
-  int64_t next_eval = cfg.eval_every_steps > 0 ? cfg.eval_every_steps : -1;
-  double wall_before = 0, rollout_s = 0, learn_s = 0, comm_s = 0;
+  int64_t next_eval =
+      cfg.eval_every_steps > 0 ? std::max(cfg.eval_every_steps, cfg.eval_start_steps) : -1;
+  double wall_before = 0, rollout_s = 0, learn_s = 0, comm_s = 0, eval_s = 0;
   int64_t sample_epochs = 0;
 
   // Temporary files of a write a crash interrupted (this run holds the folder: no one else writes).
@@ -200,8 +201,8 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     }
     dist.Broadcast(&bytes);
     CheckpointData d = CheckpointData::Parse(bytes, last_path);
-    // The config must be the checkpoint's, except the step budget.
-    TrainConfig saved_budget = cfg;
+    // The config must be the checkpoint's, except the step budget; a key added since the
+    // checkpoint was written, at its default, is no difference.
     auto strip = [](const std::string& y) {
       std::istringstream in(y);
       std::string line, out;
@@ -209,7 +210,8 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
         if (line.rfind("total_steps:", 0) != 0) out += line + "\n";
       return out;
     };
-    if (strip(d.String("meta/train_config")) != strip(train_yaml))
+    const std::string saved_yaml = CanonicalTrainYaml(d.String("meta/train_config"), last_path);
+    if (strip(saved_yaml) != strip(train_yaml))
       throw InputError(last_path + ": the config differs from the checkpoint's (only "
                        "--total-steps may change on --resume); see " +
                        (dir / "config.yaml").string());
@@ -219,6 +221,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     wall_before = d.GetF64("run/wall_s");
     rollout_s = d.GetF64("run/rollout_s");
     learn_s = d.GetF64("run/learn_s");
+    if (d.Has("run/eval_s")) eval_s = d.GetF64("run/eval_s");  // checkpoints before session 11
     sample_epochs = static_cast<int64_t>(d.GetU64("run/sample_epochs"));
     if (root) TrimProgress(csv_path, trainer.steps());
   } else if (!root) {
@@ -258,6 +261,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     d.PutF64("run/wall_s", wall_before + (Now() - t_start));
     d.PutF64("run/rollout_s", rollout_s);
     d.PutF64("run/learn_s", learn_s);
+    d.PutF64("run/eval_s", eval_s);
     d.PutU64("run/sample_epochs", static_cast<uint64_t>(sample_epochs));
     KillPoint(kind == "best" ? "save:best" : "save:last");
     if (root) d.Write(path);
@@ -265,7 +269,9 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   EvalSummary last_eval;
   bool have_eval = false;
   auto evaluate = [&]() {
+    const double t0 = Now();
     last_eval = Summarize(trainer.Evaluate(cfg.eval_episodes, cfg.eval_seed));
+    eval_s += Now() - t0;
     have_eval = true;
     if (last_eval.mean_reward > best_eval) {
       best_eval = last_eval.mean_reward;
@@ -279,6 +285,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   int64_t recent_steps = trainer.steps();
   double rate = 0;
   int since_ckpt = 0;
+  bool final_policy_evaluated = false;  // the last iteration's evaluation is the final one
   try {
     while (trainer.steps() < cfg.total_steps) {
       IterationStats st = trainer.Iterate();
@@ -293,6 +300,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
         evaluate();
         evaluated = true;
       }
+      final_policy_evaluated = evaluated;
       const double now = Now();
       const double elapsed = wall_before + (now - t_start);
       if (now - recent_t > 0) {
@@ -335,7 +343,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
                    " (not overwritten)");
   }
   progress.Finish();
-  if (!result.interrupted) {
+  if (!result.interrupted && !final_policy_evaluated) {
     evaluate();
     save(last_path, "last");
   }
@@ -349,6 +357,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
   s["steps_per_s"] = trainer.steps() / std::max(wall, 1e-9);
   s["rollout_s"] = rollout_s;
   s["learn_s"] = learn_s;
+  s["eval_s"] = eval_s;  // the evaluations during and after training
   s["env_steps_per_s"] = trainer.steps() / std::max(rollout_s, 1e-9);
   s["learner_samples_per_s"] = sample_epochs / std::max(learn_s, 1e-9);
   s["threads"] = opt.threads;

@@ -85,6 +85,7 @@ TrainConfig Parse(ConfigReader& r) {
 
   ConfigReader e = r.Child("eval");
   c.eval_every_steps = e.Int("every_steps", c.eval_every_steps, 0);
+  c.eval_start_steps = e.Int("start_steps", c.eval_start_steps, 0);
   c.eval_episodes = e.Int32("episodes", c.eval_episodes, 1, 1000000);
   c.eval_seed = static_cast<uint64_t>(e.Int("seed", static_cast<int64_t>(c.eval_seed), 0));
 
@@ -103,6 +104,13 @@ TrainConfig ReadTrainConfig(const std::string& path) {
 TrainConfig ParseTrainConfig(const std::string& text, const std::string& name) {
   ConfigReader r = ConfigReader::FromString(text, name);
   return Parse(r);
+}
+
+std::string CanonicalTrainYaml(const std::string& saved_yaml, const std::string& name) {
+  ConfigReader r = ConfigReader::FromString(saved_yaml, name);
+  TrainConfig c = Parse(r);
+  c.env = r.RequiredString("env");  // as written (Parse resolves it from `name`'s folder)
+  return c.ToYaml();
 }
 
 std::string TrainConfig::ToYaml() const {
@@ -154,6 +162,7 @@ std::string TrainConfig::ToYaml() const {
     << "  epsilon: " << norm_epsilon << "\n"
     << "eval:\n"
     << "  every_steps: " << eval_every_steps << "\n"
+    << "  start_steps: " << eval_start_steps << "\n"
     << "  episodes: " << eval_episodes << "\n"
     << "  seed: " << eval_seed << "\n"
     << "checkpoint:\n"

@@ -60,6 +60,9 @@ struct TrainConfig {
 
   // eval: (held-out seeds)
   int64_t eval_every_steps = 50'000;  // 0: only at the end
+  // No evaluation before this many steps (the first at max(every_steps, start_steps), then every
+  // every_steps): the early policies of an annealed run are never the best checkpoint.
+  int64_t eval_start_steps = 0;
   int eval_episodes = 50;
   uint64_t eval_seed = 424242;
 
@@ -74,5 +77,9 @@ struct TrainConfig {
 TrainConfig ReadTrainConfig(const std::string& path);
 /// Parses YAML text (`name` stands for the file in messages; relative env paths resolve from it).
 TrainConfig ParseTrainConfig(const std::string& text, const std::string& name);
+/// A saved resolved config (a run's config.yaml, a checkpoint's meta/train_config) read again by
+/// today's reader and written back: a key added since reads as its default, so it equals
+/// TrainConfig::ToYaml() of the same settings. Its env path is kept as written.
+std::string CanonicalTrainYaml(const std::string& saved_yaml, const std::string& name);
 
 }  // namespace sa::ppo

@@ -4,7 +4,12 @@
      (rotational compliance in N m/rad). Gravity 0. -->
 <mujoco model="rv_rv">
   <compiler angle="radian"/>
-  <option timestep="0.005" gravity="0 0 0"/>
+  <!-- No geom collides (the grasp and the hand are welds, the frame stops the door by the hinge's
+       limit): contacts are disabled, which skips mj_collision's broadphase, 15% of mj_step's
+       instructions (callgrind), with the same physics bit for bit. -->
+  <option timestep="0.005" gravity="0 0 0">
+    <flag contact="disable"/>
+  </option>
   <size njmax="100" nconmax="10" nstack="20000"/>
   <visual><global offwidth="640" offheight="480"/></visual>
   <worldbody>

@@ -140,7 +140,9 @@ void ExpectSameRecords(const fs::path& a, const fs::path& b) {
   const ppo::CheckpointData db = ppo::CheckpointData::Read(b.string());
   ASSERT_EQ(da.records().size(), db.records().size()) << a;
   for (const auto& [name, ra] : da.records()) {
-    if (name == "run/wall_s" || name == "run/rollout_s" || name == "run/learn_s") continue;
+    if (name == "run/wall_s" || name == "run/rollout_s" || name == "run/learn_s" ||
+        name == "run/eval_s")
+      continue;  // wall-clock seconds
     ASSERT_TRUE(db.Has(name)) << name;
     const ppo::CheckpointRecord& rb = db.records().at(name);
     EXPECT_TRUE(ra.f64 == rb.f64 && ra.u64 == rb.u64 && ra.bytes == rb.bytes)

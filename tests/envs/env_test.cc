@@ -8,6 +8,7 @@
 #include "envs/baselines.h"
 #include "envs/evaluate.h"
 #include "envs/factory.h"
+#include "envs/rv_rv.h"
 #include "envs/scene.h"
 #include "envs/vec_env.h"
 
@@ -44,6 +45,36 @@ TEST(Randomisation, ErrorAngleIsUniformUpToMaximum) {
     // Mean of U(0, max) is max/2 with sd max/sqrt(12 n).
     EXPECT_NEAR(sum / n, max / 2, 4 * max / std::sqrt(12.0 * n)) << name;
   }
+}
+
+// The door scene disables contacts (models/training/rv_rv.xml): no geom of it may collide, so
+// the episodes are those of the same scene with contacts enabled, bit for bit.
+TEST(RvRvScene, DisabledContactsLeaveEveryEpisodeAsItWas) {
+  EnvConfig cfg = LoadEnvConfig(Config("rv_rv.yaml"));
+  std::shared_ptr<mjModel> off = LoadModel(cfg.common.model_path);
+  ASSERT_TRUE(off->opt.disableflags & mjDSBL_CONTACT);
+  std::shared_ptr<mjModel> on = CopyModel(off.get());
+  on->opt.disableflags &= ~mjDSBL_CONTACT;
+  RvRvEnv env_a(cfg, off), env_b(cfg, on);
+  Env &a = env_a, &b = env_b;  // the public interface
+  std::vector<double> oa(a.spec().obs_dim), ob(b.spec().obs_dim), act(a.spec().act_dim, 0.0);
+  int steps = 0;
+  for (int k = 0; k < 3; ++k) {
+    a.Reset(EpisodeSeed(3, 0, k), oa.data());
+    b.Reset(EpisodeSeed(3, 0, k), ob.data());
+    for (bool done = false; !done; ++steps) {
+      act[0] = 0.3 * std::sin(0.1 * steps);  // some correction to the admittance, the same for both
+      const StepResult ra = a.Step(act.data(), oa.data());
+      const StepResult rb = b.Step(act.data(), ob.data());
+      ASSERT_EQ(oa, ob) << "episode " << k << " step " << steps;
+      ASSERT_EQ(ra.reward, rb.reward);
+      done = ra.terminated || ra.truncated;
+      ASSERT_EQ(done, rb.terminated || rb.truncated);
+    }
+    EXPECT_TRUE(a.Metrics().success) << "the admittance opens the door";
+    EXPECT_EQ(a.Metrics().mean_abs_force_n, b.Metrics().mean_abs_force_n);
+  }
+  EXPECT_GT(steps, 150);
 }
 
 TEST(Randomisation, FixedErrorOverridesTheDraw) {

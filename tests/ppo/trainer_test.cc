@@ -250,6 +250,89 @@ TEST(Run, ResumeThroughRunFolderMatchesOneRun) {
   EXPECT_THROW(RunTraining(c, Toy(), fresh), InputError);
 }
 
+// A toy env that counts its episodes (Reset calls) in a shared counter.
+class CountingToyEnv : public testing::ToyEnv {
+ public:
+  explicit CountingToyEnv(std::atomic<int>* resets) : resets_(resets) {}
+  void Reset(uint64_t seed, double* obs) override {
+    ++*resets_;
+    ToyEnv::Reset(seed, obs);
+  }
+
+ private:
+  std::atomic<int>* resets_;
+};
+
+// eval.start_steps: no evaluation before it, then every every_steps; the last iteration's
+// evaluation is the final one (the final policy is not evaluated twice). The evaluation time is
+// reported beside rollout and learner time.
+TEST(Run, EvaluatesFromStartStepsAndOnceAtTheEnd) {
+  TrainConfig c = ParseTrainConfig(
+      "env: toy.yaml\nn_envs: 4\ntotal_steps: 4096\nseed: 7\n"
+      "ppo: {n_steps: 128, batch_size: 128}\n"
+      "eval: {every_steps: 1024, start_steps: 3000, episodes: 20}\n",
+      "toy.yaml");
+  EXPECT_EQ(c.eval_start_steps, 3000);
+  EXPECT_EQ(ParseTrainConfig(c.ToYaml(), "toy.yaml").eval_start_steps, 3000);
+  EXPECT_THROW(ParseTrainConfig("env: toy.yaml\neval: {start_steps: -1}\n", "t.yaml"), InputError);
+  std::atomic<int> eval_episodes{0};
+  int calls = 0;
+  EnvFactory factory = [&](int n) {
+    std::vector<std::unique_ptr<envs::Env>> out;
+    for (int i = 0; i < n; ++i) {
+      if (calls == 0)
+        out.push_back(std::make_unique<testing::ToyEnv>());
+      else
+        out.push_back(std::make_unique<CountingToyEnv>(&eval_episodes));
+    }
+    ++calls;
+    return out;
+  };
+  RunOptions o;
+  o.progress_line = false;
+  o.threads = 1;
+  o.out_dir = TempDir("eval_start");
+  const RunResult r = RunTraining(c, factory, o);
+  std::ifstream csv(o.out_dir + "/progress.csv");
+  std::string line;
+  std::getline(csv, line);  // header
+  std::vector<int64_t> evaluated_at;
+  while (std::getline(csv, line))
+    if (line.back() != ',') evaluated_at.push_back(std::stoll(line.substr(0, line.find(','))));
+  EXPECT_EQ(evaluated_at, (std::vector<int64_t>{3072, 4096}));  // 512 samples per iteration
+  EXPECT_EQ(eval_episodes.load(), 2 * 20);
+  const double eval_s = r.summary.at("eval_s").AsDouble();
+  EXPECT_GT(eval_s, 0.0);
+  EXPECT_LT(eval_s, r.wall_s);
+}
+
+// A checkpoint written before a config key existed resumes: the saved config is read again with
+// the key's default (eval.start_steps came in session 11), while a real difference still fails.
+TEST(Run, ResumesACheckpointSavedWithoutANewerKey) {
+  TrainConfig c = ToyConfig();
+  c.total_steps = 4 * 512;
+  RunOptions o;
+  o.progress_line = false;
+  o.threads = 1;
+  o.out_dir = TempDir("older_key");
+  TrainConfig half = c;
+  half.total_steps = 2 * 512;
+  RunTraining(half, Toy(), o);
+  const std::string ckpt = o.out_dir + "/checkpoints/last.ckpt";
+  CheckpointData d = CheckpointData::Read(ckpt);
+  std::string yaml = d.String("meta/train_config");
+  const size_t at = yaml.find("  start_steps: 0\n");
+  ASSERT_NE(at, std::string::npos) << yaml;
+  yaml.erase(at, std::string("  start_steps: 0\n").size());
+  d.PutString("meta/train_config", yaml);
+  d.Write(ckpt);
+  o.resume = true;
+  EXPECT_EQ(RunTraining(c, Toy(), o).steps, c.total_steps);
+  TrainConfig later_start = c;
+  later_start.eval_start_steps = 512;
+  EXPECT_THROW(RunTraining(later_start, Toy(), o), InputError);
+}
+
 TEST(Run, StopFlagSavesAndReturns) {
   TrainConfig c = ToyConfig();
   std::atomic<bool> stop{true};
