@@ -43,7 +43,7 @@ action:
   yield_max_m: 0.005
   # The policy's action is a correction added to the classical admittance's below on the same
   # observation (residual policy learning, session 9): training starts from a law that opens the
-  # door, and 600k steps (53.1 s on 2 threads, the median, with the float32 learner) reach
+  # door, and 600k steps (51.6 s on 2 threads, the median of 8 in session 11, float32 learner) reach
   # 0.77-0.88x its force on seeds 1-3 where the policy alone needed 800k; every robustness row
   # holds (docs/training.md).
   residual: classical
