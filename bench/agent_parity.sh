@@ -9,8 +9,7 @@
 # PARITY_OUT (default /tmp/parity) holds before/ and after/. Eval JSONs must match exactly (they
 # have no timing fields); training: summary.json without its timing fields and with the run
 # folder's path normalised, progress.csv without time/fps and time/time_elapsed, the
-# checkpoints record by record without run/wall_s, run/rollout_s, run/learn_s and run/eval_s.
-# Exit 0: identical.
+# checkpoints record by record without their timers (run/*_s). Exit 0: identical.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -71,8 +70,9 @@ run_side() {
 normalise_run() {
   local run="$1" dst="$2"
   mkdir -p "$dst"
-  jq -S --arg dir "$run" 'del(.wall_s, .steps_per_s, .rollout_s, .learn_s, .eval_s, .env_steps_per_s,
-        .learner_samples_per_s) | walk(if type == "string" then sub($dir; "RUN") else . end)' \
+  # Every key ending in _s is a time or a rate (wall_s, rollout_s, eval_s, steps_per_s, ...).
+  jq -S --arg dir "$run" 'with_entries(select(.key | endswith("_s") | not))
+        | walk(if type == "string" then sub($dir; "RUN") else . end)' \
     "$run/summary.json" >"$dst/summary.json"
   cut -d, -f3,4 --complement "$run/progress.csv" >"$dst/progress.csv"
   local f
@@ -83,7 +83,6 @@ normalise_run() {
 ckpt_equal() {
   python3 - "$1" "$2" <<'PY'
 import struct, sys
-TIMING = {"run/wall_s", "run/rollout_s", "run/learn_s", "run/eval_s"}
 def records(path):
     b = open(path, "rb").read()
     assert b[:8] == b"SAPPOCKP", path
@@ -96,7 +95,8 @@ def records(path):
         (n,) = struct.unpack_from("<Q", b, pos); pos += 8
         size = n * 8 if typ in (1, 2) else n
         out[name] = (typ, b[pos:pos + size]); pos += size
-    return {k: v for k, v in out.items() if k not in TIMING}
+    # run/wall_s, run/rollout_s, run/learn_s, run/eval_s: wall-clock seconds.
+    return {k: v for k, v in out.items() if not (k.startswith("run/") and k.endswith("_s"))}
 a, b = records(sys.argv[1]), records(sys.argv[2])
 diff = sorted(k for k in a.keys() | b.keys() if a.get(k) != b.get(k))
 if diff:

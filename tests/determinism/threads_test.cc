@@ -22,6 +22,7 @@
 #include "ppo/checkpoint.h"
 #include "ppo/run.h"
 #include "ppo/train_config.h"
+#include "../ppo/run_compare.h"
 
 namespace sa {
 namespace {
@@ -59,40 +60,20 @@ class RecordingEnv : public envs::Env {
   std::atomic<uint64_t>* seen_;
 };
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// progress.csv without the wall-clock columns (time/fps, time/time_elapsed: columns 3 and 4).
+// progress.csv's rows without the wall-clock columns (time/fps, time/time_elapsed).
 std::vector<std::string> ProgressWithoutTimers(const fs::path& p) {
   std::vector<std::string> rows;
-  std::istringstream in(Read(p));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
-    if (cells.size() > 4) cells.erase(cells.begin() + 2, cells.begin() + 4);
-    std::string row;
-    for (const auto& c : cells) row += c + ",";
-    rows.push_back(row);
-  }
+  std::istringstream in(ppo::testing::ProgressWithoutTimers(p));
+  for (std::string line; std::getline(in, line);) rows.push_back(line);
   return rows;
 }
 
-// summary.json without timings, the thread count and the run's own paths.
+// summary.json without timings (every key ending in _s), the run's own paths and the thread count.
 std::string SummaryWithoutTimers(const fs::path& p) {
   std::string out;
-  std::istringstream in(Read(p));
-  for (std::string line; std::getline(in, line);) {
-    bool skip = false;
-    for (const char* k : {"\"wall_s\"", "_per_s\"", "\"rollout_s\"", "\"learn_s\"", "\"comm_s\"",
-                          "\"threads\"", "_checkpoint\""})
-      skip = skip || line.find(k) != std::string::npos;
-    if (!skip) out += line + "\n";
-  }
+  std::istringstream in(ppo::testing::SummaryWithoutTimers(p));
+  for (std::string line; std::getline(in, line);)
+    if (line.find("\"threads\"") == std::string::npos) out += line + "\n";
   return out;
 }
 
@@ -140,9 +121,7 @@ void ExpectSameRecords(const fs::path& a, const fs::path& b) {
   const ppo::CheckpointData db = ppo::CheckpointData::Read(b.string());
   ASSERT_EQ(da.records().size(), db.records().size()) << a;
   for (const auto& [name, ra] : da.records()) {
-    if (name == "run/wall_s" || name == "run/rollout_s" || name == "run/learn_s" ||
-        name == "run/eval_s")
-      continue;  // wall-clock seconds
+    if (ppo::testing::IsTimerRecord(name)) continue;
     ASSERT_TRUE(db.Has(name)) << name;
     const ppo::CheckpointRecord& rb = db.records().at(name);
     EXPECT_TRUE(ra.f64 == rb.f64 && ra.u64 == rb.u64 && ra.bytes == rb.bytes)
@@ -168,7 +147,8 @@ TEST(Determinism, MujocoTrainingWithEvaluationIsTheSameOnOneAndTwoThreads) {
   EXPECT_EQ(bits(two.seen.evaluation), 2u);
 #endif
 
-  // Evaluation ran (4 evaluations and the final one) and chose a best checkpoint.
+  // Evaluation ran (after each of the 4 iterations, the last one the final) and chose a best
+  // checkpoint.
   ASSERT_TRUE(fs::exists(one.dir / "checkpoints" / "best.ckpt"));
   ASSERT_TRUE(fs::exists(two.dir / "checkpoints" / "best.ckpt"));
   const std::vector<std::string> rows = ProgressWithoutTimers(one.dir / "progress.csv");

@@ -22,14 +22,17 @@ inline std::string ReadText(const fs::path& p) {
   return ss.str();
 }
 
+// run/wall_s, run/rollout_s, run/learn_s, run/eval_s, ...: wall-clock seconds.
+inline bool IsTimerRecord(const std::string& name) {
+  return name.rfind("run/", 0) == 0 && name.size() > 2 && name.compare(name.size() - 2, 2, "_s") == 0;
+}
+
 // The wall-clock records of a checkpoint differ between any two runs; everything else must not.
 inline std::string CheckpointWithoutTimers(const fs::path& p) {
   const CheckpointData d = CheckpointData::Read(p.string());
   CheckpointData kept;
   for (const auto& [name, r] : d.records()) {
-    // run/wall_s, run/rollout_s, run/learn_s, ...: wall-clock seconds.
-    if (name.rfind("run/", 0) == 0 && name.size() > 2 && name.compare(name.size() - 2, 2, "_s") == 0)
-      continue;
+    if (IsTimerRecord(name)) continue;
     if (r.type == 1) kept.Put(name, r.f64);
     if (r.type == 2) kept.Put(name, r.u64);
     if (r.type == 3) kept.PutString(name, r.bytes);
