@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libmujoco-dev libqhull-dev
+  libmujoco-samples  # mujoco-testspeed, mujoco-testxml: the physics limit and model checks (benchmarks)
   libeigen3-dev libyaml-cpp-dev libhdf5-dev hdf5-tools
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libglfw3-dev liblodepng-dev xvfb xauth libgl1-mesa-dri libglx-mesa0
