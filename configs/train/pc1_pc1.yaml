@@ -39,7 +39,7 @@ normalize:
 eval:
   every_steps: 50000
   # Evaluations from here on only: seeds 1-3's best checkpoints are their last (200k), and an
-  # earlier evaluation (100 episodes) costs about a second of the run (docs/training.md).
+  # earlier evaluation (100 episodes) costs about 0.55 s of a 2-thread run (docs/training.md).
   start_steps: 150000
   episodes: 100
   seed: 424242            # held out: never a training seed, and not the quality-bar seed 12345

@@ -43,7 +43,7 @@ normalize:
 eval:
   every_steps: 50000
   # Evaluations from here on only: seeds 1-3's best checkpoints are at 550k / 600k / 450k, and an
-  # earlier evaluation (100 episodes) costs about a second of the run (docs/training.md).
+  # earlier evaluation (100 episodes) costs about 0.6 s of a 2-thread run (docs/training.md).
   start_steps: 400000
   episodes: 100
   seed: 424242            # held out: never a training seed, and not the quality-bar seed 12345

@@ -8,7 +8,6 @@
 #include <atomic>
 #include <bitset>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
