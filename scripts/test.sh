@@ -39,3 +39,11 @@ else
 fi
 cmake --build "$build" -j "$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout "$timeout" "${exclude[@]}" "$@"
+# What the run did not judge: the count of skipped tests and each one's GTEST_SKIP reason (from
+# $build/Testing/Temporary/LastTest.log; --output-on-failure shows none), failing on a skip that is
+# not on the short list in tests/allowed_skips.txt. Then every test named in README.md and docs/
+# must be a test of the suite.
+status=0
+/usr/bin/python3 scripts/report_skips.py "$build" || status=1
+/usr/bin/python3 scripts/check_doc_tests.py "$build" || status=1
+exit "$status"

@@ -125,7 +125,11 @@ struct DimCase {
   const char* value;
 };
 
-void PrintTo(const DimCase& c, std::ostream* os) { *os << c.file << " (" << c.record << ")"; }
+// The record's short name: gtest_discover_tests names each case by it (.../act_dim).
+void PrintTo(const DimCase& c, std::ostream* os) {
+  const std::string record = c.record;
+  *os << record.substr(record.find('/') + 1);
+}
 
 class FuzzRegressionDim : public testing::TestWithParam<DimCase> {};
 
@@ -147,8 +151,4 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         DimCase{"regression_negative_dim.ckpt", true, "meta/act_dim", "18446744073709551615"},
         DimCase{"regression_obs_dim_beyond_int.ckpt", false, "meta/obs_dim", "2147483648"},
-        DimCase{"regression_hidden_beyond_int.ckpt", false, "meta/hidden", "4294967293"}),
-    [](const testing::TestParamInfo<DimCase>& i) {
-      std::string n = i.param.record;
-      return n.substr(n.find('/') + 1);
-    });
+        DimCase{"regression_hidden_beyond_int.ckpt", false, "meta/hidden", "4294967293"}));
