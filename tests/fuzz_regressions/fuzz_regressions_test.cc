@@ -88,7 +88,9 @@ TEST(FuzzRegression, EnvConfigMappingAsKeyNamesTheLine) {
 
 // fuzz_checkpoint: an empty f64/u64 record made the parser memcpy into a null data() (UBSan:
 // nonnull argument; ppo/checkpoint.cc copies only when the record has elements). The finding's
-// input: one empty f64 record, then the file ends inside the next record's name length.
+// input: one empty f64 record, then the file ends inside the next record's name length. The
+// null memcpy has no symptom in the plain build: without the guard these two tests fail under
+// `scripts/test.sh --sanitize` (UBSan "null pointer passed as argument 1", -fno-sanitize-recover).
 TEST(FuzzRegression, CheckpointEmptyRecordIsParsed) {
   const std::string bytes = ReadBytes(Corpus("fuzz_checkpoint", "regression_empty_record.ckpt"));
   ASSERT_FALSE(bytes.empty());
