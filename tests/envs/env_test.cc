@@ -181,7 +181,19 @@ TEST(Evaluate, SameMetricsWhateverTheThreadCount) {
 
 // The expected physics (issue 2): classical control succeeds, open loop mostly fails.
 TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
-  for (const char* name : {"pr_pr.yaml", "rv_rv.yaml", "pc1_pc1.yaml"}) {
+  // Measured on these 40 episodes (seed 99), `skillagent eval --env configs/envs/<file>
+  // --controller classical|open-loop --episodes 40 --seed 99 --json -`: the classical law's force
+  // metric (mean |f|, or the wipe's normal-force RMSE) and open loop's. The law is held within
+  // 1.25x of its figure (its gains are tuned: `classical.tuned` in each config); open loop must
+  // stay far worse (64x and 60x the law's mean |f| on the drawer and the door, 8x the law's
+  // RMSE on the wipe), so a scene that open loop could do would fail the ratio.
+  struct Expected {
+    const char* file;
+    double classical_n, min_ratio;
+  };
+  for (const Expected e : {Expected{"pr_pr.yaml", 0.838, 20}, Expected{"rv_rv.yaml", 2.501, 20},
+                           Expected{"pc1_pc1.yaml", 0.827, 4}}) {
+    const char* name = e.file;
     EnvConfig cfg = LoadEnvConfig(Config(name));
     EvalOptions o;
     o.episodes = 40;
@@ -191,12 +203,12 @@ TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
     EvalResult open = Evaluate(cfg, *MakeBaseline("open-loop", cfg), o);
     EXPECT_GE(classical.summary.success_rate, 0.95) << name;
     EXPECT_LE(open.summary.success_rate, 0.4) << name;
-    if (cfg.common.skill == skills::ContactSkill::kPc1Pc1) {
-      // The wipe presses towards the target normal force either way: its measure is the error.
-      EXPECT_LT(classical.summary.force_rmse_n, 0.5 * open.summary.force_rmse_n) << name;
-    } else {
-      EXPECT_LT(classical.summary.mean_abs_force_n * 2, open.summary.mean_abs_force_n) << name;
-    }
+    // The wipe presses towards the target normal force either way: its measure is the error.
+    const bool pc1 = cfg.common.skill == skills::ContactSkill::kPc1Pc1;
+    const double law = pc1 ? classical.summary.force_rmse_n : classical.summary.mean_abs_force_n;
+    const double loop = pc1 ? open.summary.force_rmse_n : open.summary.mean_abs_force_n;
+    EXPECT_LT(law, 1.25 * e.classical_n) << name;
+    EXPECT_GT(loop, e.min_ratio * law) << name;
   }
 }
 

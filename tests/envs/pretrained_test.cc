@@ -10,8 +10,20 @@ namespace sa::envs {
 namespace {
 
 TEST(Pretrained, PoliciesLoadAndSucceed) {
-  for (const char* name : {"pr_pr", "rv_rv", "pc1_pc1"}) {
+  // Each policy's force metric on these 20 episodes (seed 12345) when the file was committed,
+  // the same figures as `skillagent eval --env configs/envs/<name>.yaml --policy
+  // models/policies/<name>.h5 --episodes 20 --seed 12345 --json -`: mean |f| for PR-PR and RV-RV,
+  // the normal-force RMSE for PC1-PC1. A retrained or damaged policy, or an env change, that
+  // costs more than a quarter of it fails here; the classical laws give 0.84 / 2.50 / 0.83 on
+  // Baselines' episodes, so 1.25x is about where a policy stops beating the law it replaces.
+  struct Expected {
+    const char* name;
+    double force_metric_n;
+  };
+  for (const Expected e : {Expected{"pr_pr", 0.665}, Expected{"rv_rv", 2.216},
+                           Expected{"pc1_pc1", 0.876}}) {
     const std::string root = SA_SOURCE_DIR;
+    const std::string name = e.name;
     auto ctrl = policies::LoadPolicyController(root + "/models/policies/" + name + ".h5");
     EnvConfig cfg = LoadEnvConfig(root + "/configs/envs/" + name + ".yaml");
     EXPECT_EQ(ctrl->policy().skill(), skills::Name(cfg.common.skill));
@@ -22,11 +34,10 @@ TEST(Pretrained, PoliciesLoadAndSucceed) {
     o.threads = 2;
     EvalResult r = Evaluate(cfg, *ctrl, o);
     EXPECT_GE(r.summary.success_rate, 0.95) << name;
-    if (cfg.common.skill == skills::ContactSkill::kPc1Pc1) {
-      EXPECT_LT(r.summary.force_rmse_n, 2.0) << name;
-    } else {
-      EXPECT_LT(r.summary.mean_abs_force_n, 3.0) << name;
-    }
+    const double metric = cfg.common.skill == skills::ContactSkill::kPc1Pc1
+                              ? r.summary.force_rmse_n
+                              : r.summary.mean_abs_force_n;
+    EXPECT_LT(metric, 1.25 * e.force_metric_n) << name;
   }
 }
 

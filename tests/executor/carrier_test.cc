@@ -177,22 +177,32 @@ TEST(HandDynamics, TheCarriedHandSwingsAsTheTrainingHand) {
                   [&] { mj_step(train.get(), td); });
   mj_deleteData(td);
   ASSERT_GT(t_train, 0);
-  for (const char* robot : {"fetch", "nextage", "ur5e"}) {
-    auto world = MakeWorld(robot);
+  // Measured: training 165 ms; Fetch 132, Nextage 139, UR5e 125 ms (0.76-0.84x): the weld's
+  // impedance counts the flange's mobility, so the carried hand swings about 20% faster than in
+  // training while its static stiffness matches (press test above); each arm's flange moves
+  // differently, hence the spread. Without the hand's weightless mass (a 1.2 kg hand at the
+  // coupling's d = 0.5): 70-72 ms.
+  // The bound: the half period goes as sqrt(m / k), so +-5% of each robot's figure is a coupling
+  // stiffness or a carried mass off by about 10%, and (at the 1 ms timestep) 6-7 steps of the
+  // crossing. A 2x stiffness (0.71x the period) or the massless hand (0.53x) fails by far.
+  struct Expected {
+    const char* robot;
+    double half_period_s;
+  };
+  for (const Expected e : {Expected{"fetch", 0.132}, Expected{"nextage", 0.139},
+                           Expected{"ur5e", 0.125}}) {
+    auto world = MakeWorld(e.robot);
     // One control period = one physics step, so Hold(1) advances the robot (PD, gravity
     // compensation) by a single step.
     Carrier c(world, world->model()->opt.timestep);
     c.Reset(world->scene_pose(), 0.5);
     const double t_robot = HalfPeriodS(c.model(), c.data(), world->hand_dof(), world->hand_body(),
                                        [&] { c.Hold(1); });
-    std::printf("hand half period: training %.1f ms, %s %.1f ms\n", 1e3 * t_train, robot,
+    std::printf("hand half period: training %.1f ms, %s %.1f ms\n", 1e3 * t_train, e.robot,
                 1e3 * t_robot);
     ASSERT_GT(t_robot, 0);
-    // Measured: training 165 ms; Fetch 132, Nextage 139, UR5e 125 ms (0.76-0.84x): the weld's
-    // impedance counts the flange's mobility, so the carried hand swings about 20% faster than
-    // in training while its static stiffness matches (press test above). Without the hand's
-    // weightless mass (a 1.2 kg hand at the coupling's d = 0.5): 70-72 ms.
-    EXPECT_NEAR(t_robot / t_train, 1.0, 0.25) << robot;
+    EXPECT_NEAR(t_robot, e.half_period_s, 0.05 * e.half_period_s) << e.robot;
+    EXPECT_LT(t_robot, t_train) << e.robot;
   }
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "common/json.h"
 #include "tests/cli/cli_fixture.h"
 
 namespace {
@@ -53,6 +54,30 @@ TEST_F(RunCli, NominalDrawerWritesItsJson) {
   for (const char* key : {"\"success_rate\": 1", "\"tasks\"", "\"failures\"", "\"ik\"",
                           "\"real_time_factor\"", "\"OP-PR\"", "\"PR-OP\""})
     EXPECT_NE(text.find(key), std::string::npos) << key << "\n" << text;
+}
+
+// The float32 kernel runs the same policy through the executor: the drawer still succeeds, and
+// its force figures agree with the float64 path's to 1e-4 relative (measured: 8e-8, the float32
+// forward's actions differ from float64's by ~1e-6 relative, docs/policy-format.md), yet not
+// exactly: equal figures would mean --precision float32 ran the float64 kernel.
+TEST_F(RunCli, Float32RunsThePolicyAsFloat64Does) {
+  double force[2][2] = {{0, 0}, {0, 0}};  // [precision][drawer-open, drawer-close]
+  const char* precisions[2] = {"float64", "float32"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string json = (dir_ / (std::string(precisions[i]) + ".json")).string();
+    const sa::cli_test::Result r =
+        Run(kDrawer + " --nominal --precision " + precisions[i] + " --json " + json);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const sa::Json j = sa::ReadJsonFile(json);
+    EXPECT_EQ(j.at("precision").AsString(), precisions[i]);
+    EXPECT_EQ(j.at("success_rate").AsDouble(), 1.0) << precisions[i];
+    for (int t = 0; t < 2; ++t) force[i][t] = j.at("tasks").at(1 + t).at("mean_abs_force_n").AsDouble();
+  }
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_GT(force[0][t], 0.1);
+    EXPECT_NEAR(force[1][t], force[0][t], 1e-4 * force[0][t]) << t;
+    EXPECT_NE(force[1][t], force[0][t]) << t;
+  }
 }
 
 }  // namespace
