@@ -374,7 +374,7 @@ class TrialRunner {
                     1e3 * (std::fabs(local[off_axis]) - m->site_size[3 * site + off_axis]),
                     "xyz"[off_axis]);
     } else if (up >= 0 && tilt > m->numeric_data[m->numeric_adr[up]]) {
-      std::snprintf(why, sizeof why, "scene: %s rests tilted %.0f deg (> %.0f)", object.c_str(),
+      std::snprintf(why, sizeof why, "scene: %s rests tilted (%.0f deg > %.0f)", object.c_str(),
                     tilt, m->numeric_data[m->numeric_adr[up]]);
     }
     if (why[0]) {
@@ -695,6 +695,8 @@ class TrialRunner {
   /// The scene's verdict on top of the agent's own termination: the drawer moved by the
   /// demonstrated travel (90%), closed onto its stop (5 mm), the door opened to the
   /// demonstrated angle (5 deg), the strip covered (90%).
+  /// The measured values go in parentheses: FailureKind drops them, so each verdict counts as
+  /// one kind of failure.
   void JudgeByScene(const Task& task, TaskOutcome* out) const {
     if (!out->success) return;
     const double m = out->scene_measure;
@@ -703,15 +705,17 @@ class TrialRunner {
     if (task.skill == "OP-PR" || task.skill == "PR-OP") {
       const double want = (task.end_position - task.start_position).norm();
       if (task.skill == "OP-PR" && std::fabs(m) < 0.9 * want)
-        why = "drawer moved " + Mm(std::fabs(m)) + " of " + Mm(want);
+        why = "drawer moved short of the demonstrated travel (" + Mm(std::fabs(m)) + " of " +
+              Mm(want) + ")";
       if (task.skill == "PR-OP" && ObjectJointDistanceToLimit() > 0.005)
-        why = "drawer stopped " + Mm(ObjectJointDistanceToLimit()) + " before its stop";
+        why = "drawer stopped before its stop (" + Mm(ObjectJointDistanceToLimit()) + " short)";
     } else if (task.skill == "OR-RV") {
       if (std::fabs(m) < task.goal_angle_deg - 5)
-        why = "door opened " + std::to_string(std::lround(std::fabs(m))) + " deg of " +
-              std::to_string(std::lround(task.goal_angle_deg));
+        why = "door opened short of the demonstrated angle (" +
+              std::to_string(std::lround(std::fabs(m))) + " deg of " +
+              std::to_string(std::lround(task.goal_angle_deg)) + ")";
     } else if (task.skill == "PC1-PC1") {
-      if (m < 0.9) why = "strip covered " + std::to_string(std::lround(100 * m)) + "%";
+      if (m < 0.9) why = "strip covered short of 90% (" + std::to_string(std::lround(100 * m)) + "%)";
     }
     if (!why.empty()) {
       out->success = false;
