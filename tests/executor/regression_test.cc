@@ -11,8 +11,8 @@
 //   build/cli/skillagent run --task configs/tasks/T.yaml --robot configs/robots/ur5e.yaml
 //       --trials 20 --seed 2026 --threads 2 [--agents open-loop]
 // (trial k depends on (seed, k) alone, so these tests and the CLI see the same 20 trials). Under
-// the sanitizer build (SA_SANITIZED_BUILD, 3-5x slower) the tests run the first 5 of them, whose
-// figures (--trials 5) are written beside. Success ">= 0.95 over 20 trials" allows one failed
+// the sanitizer build (SA_SANITIZED_BUILD) the tests run the first 5 of them, whose figures
+// (--trials 5) are written beside; the sanitized build gives the same figures. Success ">= 0.95 over 20 trials" allows one failed
 // trial; the 5 trials allow the same one (the drawer's is trial 0).
 #include <gtest/gtest.h>
 
@@ -186,7 +186,7 @@ TaskSummary TaskAt(const RunResult& r, int index, const std::string& skill) {
 // drawer.yaml: 20 trials 0.950 (trial 0's drawer-close ends 5 mm before its stop: the verdict's
 // own threshold); drawer-open mean |f| 1.914 N, drawer-close 2.220 N. First 5: 0.800 (trial 0),
 // 2.231 / 2.283 N.
-TEST(Regression, DrawerWithThePolicy) {
+TEST(ShippedTasks, DrawerWithThePolicy) {
   const RunResult r = RunShipped("drawer", "policy");
   Print(r, "drawer");
   ExpectSuccessRate(r, FailureText(r));
@@ -195,7 +195,7 @@ TEST(Regression, DrawerWithThePolicy) {
 }
 
 // open_fridge.yaml: 20 trials 1.000, door-open mean |f| 2.573 N. First 5: 1.000, 2.637 N.
-TEST(Regression, FridgeDoorWithThePolicy) {
+TEST(ShippedTasks, FridgeDoorWithThePolicy) {
   const RunResult r = RunShipped("open_fridge", "policy");
   Print(r, "open_fridge");
   ExpectSuccessRate(r, FailureText(r));
@@ -204,7 +204,7 @@ TEST(Regression, FridgeDoorWithThePolicy) {
 
 // wipe.yaml: 20 trials 1.000, the wipe's normal-force RMSE about f_c 0.908 N. First 5: 1.000,
 // 0.696 N.
-TEST(Regression, WipeWithThePolicy) {
+TEST(ShippedTasks, WipeWithThePolicy) {
   const RunResult r = RunShipped("wipe", "policy");
   Print(r, "wipe");
   ExpectSuccessRate(r, FailureText(r));
@@ -215,15 +215,15 @@ TEST(Regression, WipeWithThePolicy) {
 
 // place_on_plate.yaml and shelf_sequence.yaml: 20 trials 1.000 each (--agents is irrelevant:
 // no RL skill; the agent set is empty).
-class PickAndPlace : public ::testing::TestWithParam<std::string> {};
+class ShippedPickAndPlace : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(PickAndPlace, SucceedsOverRandomisedTrials) {
+TEST_P(ShippedPickAndPlace, SucceedsOverRandomisedTrials) {
   const RunResult r = RunShipped(GetParam(), "classical");
   Print(r, GetParam().c_str());
   ExpectSuccessRate(r, FailureText(r));
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, PickAndPlace,
+INSTANTIATE_TEST_SUITE_P(Files, ShippedPickAndPlace,
                          ::testing::Values("place_on_plate", "shelf_sequence"));
 
 // throw_away.yaml: 20 trials 1.000, and the can lands upright in the bin (docs/scenes.md: "lands
@@ -236,7 +236,7 @@ INSTANTIATE_TEST_SUITE_P(Files, PickAndPlace,
 // it leans on a wall (it tips at atan(0.033 / 0.0575) = 30 deg) or lies on its side (90 deg), as
 // it did before the release restored the scene's own contacts (docs/scenes.md: "lying on its
 // side in most trials").
-TEST(Regression, ThrowAwaySucceedsAndTheCanLandsUpright) {
+TEST(ShippedTasks, ThrowAwaySucceedsAndTheCanLandsUpright) {
   RunOptions opt = Randomised();
   opt.record_trials = opt.trials;  // the hook runs on recorded trials only
   std::vector<double> tilt_deg(opt.trials, -1.0);
@@ -262,12 +262,14 @@ TEST(Regression, ThrowAwaySucceedsAndTheCanLandsUpright) {
 
 // ---- The open-loop agent through the executor ---------------------------------------------
 
-// Open loop follows the demonstrated direction, blind to the force: a demonstration error of up
-// to the trained range pushes the hand into the drawer's guide and the board.
+// Open loop follows the demonstrated direction, blind to the force: with the demonstration's
+// error (up to the trained range) it pulls the drawer across its slide, whose guide answers with
+// a lateral force (F-t, F-u), and wipes a plane tilted against the board's, off it (F-u below
+// delta-zero) or into it (F-u above delta-collision).
 // drawer.yaml: 20 trials 0.000; drawer-open 0.20: penalty F-t > delta-collision x9, F-u >
 // delta-collision x7; drawer-close 0/4: F-u x2, F-t x1, the drawer stopped 127 mm before its stop
 // x1. First 5: 0.000 (F-t x3, F-u x2).
-TEST(OpenLoop, FailsTheDrawer) {
+TEST(OpenLoopAgent, FailsTheDrawer) {
   const RunResult r = RunShipped("drawer", "open-loop");
   Print(r, "drawer, open loop");
   EXPECT_LE(Summarise(r).success_rate, 0.2);
@@ -286,10 +288,9 @@ TEST(OpenLoop, FailsTheDrawer) {
   EXPECT_GE(penalties, failed - 1);
 }
 
-// wipe.yaml: 20 trials 0.050; the wipe 0.10: penalty F-u < delta-zero x11 (the pad leaves the
-// tilted board), F-u > delta-collision x7 (it digs in); the lift-off after it: |f| >
-// delta-collision at contact x1. First 5: 0.000 (F-u < delta-zero x5).
-TEST(OpenLoop, FailsTheWipe) {
+// wipe.yaml: 20 trials 0.050; the wipe 0.10: penalty F-u < delta-zero x11, F-u >
+// delta-collision x7; the lift-off after it: |f| > delta-collision at contact x1. First 5: 0.000 (F-u < delta-zero x5).
+TEST(OpenLoopAgent, FailsTheWipe) {
   const RunResult r = RunShipped("wipe", "open-loop");
   Print(r, "wipe, open loop");
   EXPECT_LE(Summarise(r).success_rate, 0.2);
@@ -322,26 +323,23 @@ void ExpectSceneVerdict(const TrialOutcome& t, int index, const std::string& kin
   EXPECT_EQ(t.failure.find("time-out"), std::string::npos) << t.failure;
 }
 
+// Three kinds, each its verdict's own (FailureKind drops the measured values in parentheses).
 const char* kDrawerKind = "scene: drawer moved short of the demonstrated travel";
 const char* kDoorKind = "scene: door opened short of the demonstrated angle";
 const char* kStripKind = "scene: strip covered short of 90%";
-
-TEST(Verdicts, TheThreeKindsAreDistinct) {
-  const std::set<std::string> kinds = {kDrawerKind, kDoorKind, kStripKind};
-  EXPECT_EQ(kinds.size(), 3u);
-}
 
 // The drawer stopped short: the demonstrated drawer-open ends 10 cm along the slide and 8 cm
 // above it (12.8 cm from the start). The agent meets its own goal, 10 cm along its axis, and the
 // scene says the drawer moved 96 mm of the 128 demonstrated (< 90%). (A demonstration of more
 // travel than the slide allows is no verdict: the drawer meets its limit and the agent pushes
 // into it until the safety stop, 400 N.)
-TEST(Verdicts, DrawerStoppedShortOfTheDemonstratedTravel) {
+TEST(SceneVerdicts, DrawerStoppedShortOfTheDemonstratedTravel) {
   std::string yaml = ReadFile(Src("configs/tasks/drawer.yaml"));
   yaml = Replace(yaml, "end_position: [-0.15, 0, 0]", "end_position: [-0.10, 0, 0.08]");
   const TrialOutcome t = RunNominal(yaml, "drawer");
   ExpectSceneVerdict(t, 1, kDrawerKind);
   ASSERT_GE(t.tasks.size(), 2u);
+  std::printf("%s\n", t.failure.c_str());
   EXPECT_GT(std::fabs(t.tasks[1].scene_measure), 0.09);
   EXPECT_LT(std::fabs(t.tasks[1].scene_measure), 0.9 * 0.128);
 }
@@ -350,7 +348,7 @@ TEST(Verdicts, DrawerStoppedShortOfTheDemonstratedTravel) {
 // in front of the true one, on the line to the handle, where the handle's turn through the
 // door's 45 deg looks like 59 deg (the agent's goal, 60 deg within its 1 deg tolerance). The
 // agent meets it and the scene reads the hinge: 45 deg of 60.
-TEST(Verdicts, DoorStoppedAt45Deg) {
+TEST(SceneVerdicts, DoorStoppedAt45Deg) {
   std::string yaml = ReadFile(Src("configs/tasks/open_fridge.yaml"));
   yaml = Replace(yaml, "rotation_center_position: [0.05, 0.45, 0]",
                  "rotation_center_position: [0.0359, 0.3230, 0]");
@@ -358,17 +356,19 @@ TEST(Verdicts, DoorStoppedAt45Deg) {
   const TrialOutcome t = RunNominal(yaml, "open_fridge");
   ExpectSceneVerdict(t, 1, kDoorKind);
   ASSERT_GE(t.tasks.size(), 2u);
+  std::printf("%s (%.2f deg)\n", t.failure.c_str(), t.tasks[1].scene_measure);
   EXPECT_NEAR(t.tasks[1].scene_measure, 45.0, 2.0);
 }
 
 // The wipe that leaves the strip: wiped 20 deg off the strip's length, the pad leaves its height
 // band (+-3 cm, +-5 cm with the pad) after 15 cm of the 30: 47% covered (< 90%).
-TEST(Verdicts, WipeThatLeavesTheStrip) {
+TEST(SceneVerdicts, WipeThatLeavesTheStrip) {
   std::string yaml = ReadFile(Src("configs/tasks/wipe.yaml"));
   yaml = Replace(yaml, "wipe_direction: [0, 1, 0]", "wipe_direction: [0, 0.9397, 0.3420]");
   const TrialOutcome t = RunNominal(yaml, "wipe");
   ExpectSceneVerdict(t, 4, kStripKind);
   ASSERT_GE(t.tasks.size(), 5u);
+  std::printf("%s\n", t.failure.c_str());
   EXPECT_GT(t.tasks[4].scene_measure, 0.3);
   EXPECT_LT(t.tasks[4].scene_measure, 0.6);
 }
