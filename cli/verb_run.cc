@@ -17,6 +17,7 @@
 #include "common/json.h"
 #include "envs/baselines.h"
 #include "envs/env_config.h"
+#include "executor/plan.h"
 #include "executor/run.h"
 #include "executor/task_model.h"
 #include "executor/world.h"
@@ -140,7 +141,17 @@ void Run(const RunArgs& a_in) {
     if (!executor::BaseSkillOf(t.skill).empty()) bases.insert(executor::BaseSkillOf(t.skill));
   for (const std::string& b : bases) agents.agents.push_back(MakeSkillAgent(b, a));
 
+  // The plan first (executor/plan.h): a nominal run whose plan is unreachable is refused before
+  // any step; a randomised trial whose own plan is unreachable fails at once.
+  const executor::Plan plan =
+      executor::PlanTasks(*world, model, agents, executor::NominalPlacement(*world));
+  if (!plan.reachable()) {
+    if (a.nominal) throw JobFailed(executor::PlanDiagnosis(plan));
+    std::fprintf(stderr, "run: the nominal %s\n", executor::PlanDiagnosis(plan).c_str());
+  }
+
   executor::RunOptions opt;
+  opt.check_plan = true;
   opt.trials = a.trials;
   opt.first_trial = a.first_trial;
   opt.seed = static_cast<uint64_t>(a.seed);

@@ -8,15 +8,6 @@
 
 namespace sa::executor {
 
-namespace {
-// A tracking solve that missed the 1e-5 tolerance by less than this is still followed.
-constexpr double kInexactPosM = 1e-3;
-constexpr double kInexactRotRad = 0.01;
-constexpr double kSoftWristNmPerRad = 100;
-constexpr double kSoftWristRotRad = 0.15;
-constexpr double kSoftWristRotationWeight = 0.1;
-}
-
 Carrier::Carrier(std::shared_ptr<const World> world, double control_period_s)
     : world_(std::move(world)),
       m_(mj_copyModel(nullptr, world_->model())),
@@ -28,8 +19,7 @@ Carrier::Carrier(std::shared_ptr<const World> world, double control_period_s)
   q_prev_ = q_target_;
   q_interp_.resize(n);
   ik_result_.q.resize(n);
-  tracking_options_ = world_->robot().ik_options();
-  tracking_options_.posture_gain = 0;
+  ik_rule_ = HandIkRuleFor(world_->robot());
 }
 
 Carrier::~Carrier() {
@@ -59,8 +49,7 @@ void Carrier::Reset(const Pose& scene_pose, double settle_s) {
   q_target_ = world_->robot().home();
   q_prev_ = q_target_;
   ik_counts_ = IkCounts();
-  inexact_rot_rad_ = kInexactRotRad;
-  tracking_options_.rotation_scale_m = world_->robot().ik_options().rotation_scale_m;
+  ik_rule_ = HandIkRuleFor(world_->robot());
   std::copy(world_->ctrl_home().begin(), world_->ctrl_home().end(), d_->ctrl);
   mj_forward(m_, d_);
   // The commanded hand pose is the tool site's pose at the joint targets (the hand itself hangs
@@ -97,28 +86,14 @@ CarryStatus Carrier::Step(const Pose& hand_target, Vec3* f_world, Vec3* tau_worl
   const robots::Robot& robot = world_->robot();
   const double dt = control_period_s();
   ++ik_counts_.tracking_solves;
-  // Tracking without the posture term: a redundant arm (e.g. with a torso lift) would otherwise
-  // drift through its null space toward home at up to its velocity limits every step, shaking
-  // the hand; the global solves keep it.
-  ik_.set_options(tracking_options_);
-  ik_.Track(hand_target, q_target_, dt, &ik_result_);
-  ik_.set_options(world_->robot().ik_options());
-  bool ok = ik_result_.status == robots::IkStatus::kConverged;
-  if (!ok && ik_result_.pos_err_m < kInexactPosM && ik_result_.rot_err_rad < inexact_rot_rad_) {
+  // The step rule of executor/hand_ik.h (the plan checks a task's poses with the same rule).
+  const HandStep step = SolveHandStep(ik_, ik_rule_, hand_target, q_target_, dt, &ik_result_,
+                                      &ik_result_);
+  const bool ok = step != HandStep::kUnreachable;
+  if (step == HandStep::kTracked && ik_result_.status != robots::IkStatus::kConverged)
     ++ik_counts_.inexact;  // within a millimetre: keep tracking on this branch
-    ok = true;
-  }
-  if (!ok) {
-    // Tracking can run onto the other elbow branch against the limits (robots/ik.h): re-solve
-    // globally from the posture seed. The arm cannot jump, so the solution is taken only if it
-    // lies within twice the joints' velocity reach of this step; else the step is refused.
-    ++ik_counts_.global_resolves;
-    ik_.Solve(hand_target, robot.home(), &ik_result_);
-    ok = ik_result_.status == robots::IkStatus::kConverged;
-    for (int i = 0; ok && i < robot.dof(); ++i)
-      ok = std::fabs(ik_result_.q[i] - q_target_[i]) <= 2 * robot.joints()[i].max_velocity * dt;
-    if (!ok) ++ik_counts_.unreachable;
-  }
+  if (step != HandStep::kTracked) ++ik_counts_.global_resolves;
+  if (!ok) ++ik_counts_.unreachable;
   q_prev_ = q_target_;
   if (ok) {
     q_target_ = ik_result_.q;
@@ -213,14 +188,9 @@ void Carrier::Release(const std::string& object) {
 }
 
 void Carrier::SetCoupling(double k, double ratio, double rot_k) {
-  // A soft wrist turns the hand with the grasped object whatever the flange does: an orientation
-  // the arm cannot reach exactly is followed up to kSoftWristRotRad (the wrist torque it costs:
-  // 6.25 N m/rad x 0.15 rad = 0.9 N m, 2 N at a door handle 0.45 m out).
-  const bool soft = rot_k < kSoftWristNmPerRad;
-  inexact_rot_rad_ = soft ? kSoftWristRotRad : kInexactRotRad;
-  // ... and the tracking solve weighs orientation less, so position wins where both cannot hold.
-  tracking_options_.rotation_scale_m =
-      world_->robot().ik_options().rotation_scale_m * (soft ? kSoftWristRotationWeight : 1.0);
+  // A soft wrist turns the hand with the grasped object whatever the flange does: the step rule
+  // follows larger orientation misses and weighs orientation less (executor/hand_ik.h).
+  ik_rule_ = HandIkRuleFor(world_->robot(), rot_k);
   // Damping as trained (C = ratio x K); the weld stiffer by the arm's compliance in series.
   physics::SetWeld(m_, world_->grip_eq(), world_->robot().execution().CouplingWeldStiffness(k),
                    k * ratio, kCouplingImpedance, rot_k);

@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "executor/hand_ik.h"
 #include "executor/world.h"
 #include "robots/ik.h"
 
@@ -107,8 +108,7 @@ class Carrier {
   mjData* d_ = nullptr;
   robots::IkSolver ik_;
   robots::IkResult ik_result_;
-  robots::IkOptions tracking_options_;
-  double inexact_rot_rad_ = 0.01;  // orientation miss still followed (larger with a soft wrist)
+  HandIkRule ik_rule_;  // the step rule (a soft wrist follows larger orientation misses)
   int substeps_ = 1;
   Eigen::VectorXd q_target_, q_prev_, q_interp_;
   Pose target_;

@@ -11,6 +11,7 @@
 #include "common/config.h"
 #include "common/rng.h"
 #include "executor/carrier.h"
+#include "executor/plan.h"
 #include "skills/frames.h"
 #include "skills/reward.h"
 #include "skills/taxonomy.h"
@@ -21,9 +22,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-// Free-space motion of the hand (grasp approach, bring, withdraw) and its final approach.
-constexpr double kFreeSpeedMps = 0.2;
-constexpr double kApproachSpeedMps = 0.05;
+// Free-space speeds, turn rate and contact creep: executor/plan.h (the plan uses them too).
 // Rest after a reset, and before a grasp attaches.
 constexpr double kSettleS = 0.3;
 // After a release: the object has come to rest when it moves slower than this for kRestSteps
@@ -35,61 +34,12 @@ constexpr double kReleaseSettleS = 3.0;
 constexpr int kSettledFromStep = 20;
 // Steps beyond a contact skill's planned length before it times out.
 constexpr int kTimeoutMarginSteps = 30;
-// NC-PC-a: how far past the demonstrated end position the hand may search for the contact.
-constexpr double kApproachOvershootM = 0.05;
-// Largest turn of the commanded hand orientation per control step of a contact skill. Measured on
-// the door (one robot, 10 trials, policy): 0.01 rad: 0.7 success at 7.0 N; 0.02: 0.0 at 18.5 N;
-// 0.04: 0.0 at 48 N (F-u > delta-collision): turning the flange shakes the hand.
-constexpr double kMaxTurnPerStepRad = 0.01;
-// NC-PC-a: the last stretch before the demonstrated contact is crept at 1 mm per step (20 mm/s),
-// so the first step into a stiff contact adds a few newtons, not 10-20 N (PC1-PC1 trained from
-// 1-4 N of initial force).
-constexpr double kContactStepM = 0.001;
-constexpr double kContactExpectedWithinM = 0.02;
-// Free-space moves longer or with a larger turn than this go through joint space.
-constexpr double kLongMoveM = 0.15;
-constexpr double kLongTurnRad = 0.3;
-
-const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 
 /// Trial k's generator seed: from (seed, k) alone, so independent of threads and order.
 uint64_t TrialSeed(uint64_t seed, uint64_t k) { return StreamSeed(seed, k); }
 
 /// Uniform in the range [first, second) (common/rng.h: identical on every platform).
 double UniformIn(Rng& rng, const Range& r) { return rng.Uniform(r.first, r.second); }
-
-/// The rotation TiltAbout applies (skills/frames.h), as a quaternion: it turns a task's wipe
-/// direction with its normal.
-Quat TiltRotation(const Vec3& v, double angle, double phi) {
-  return Quat(Eigen::AngleAxisd(angle, skills::TiltAxis(v, phi)));
-}
-
-/// A right-handed frame with x along `x` and z as close to `z_hint` as x allows.
-Eigen::Matrix3d FrameXZ(const Vec3& x, const Vec3& z_hint) {
-  const Vec3 ex = x.normalized();
-  Vec3 ez = z_hint - z_hint.dot(ex) * ex;
-  if (ez.norm() < 1e-6) ez = Vec3::UnitX() - Vec3::UnitX().dot(ex) * ex;
-  ez.normalize();
-  Eigen::Matrix3d r;
-  r.col(0) = ex;
-  r.col(1) = ez.cross(ex);
-  r.col(2) = ez;
-  return r;
-}
-
-/// The hand orientation of a grasp: tool z = approach, tool y = finger axis across the
-/// object's upright direction (the robots' tool-frame convention, docs/robots.md).
-Quat GraspOrientation(const Vec3& approach, const Vec3& upright) {
-  const Vec3 z = approach.normalized();
-  Vec3 y = upright.cross(z);
-  if (y.norm() < 1e-6) y = Vec3::UnitX().cross(z);
-  y.normalize();
-  Eigen::Matrix3d r;
-  r.col(0) = y.cross(z);
-  r.col(1) = y;
-  r.col(2) = z;
-  return Quat(r).normalized();
-}
 
 /// The skill's S transition: M>D means it ends pressing into a contact (A2).
 bool EndsPressing(const std::string& skill) {
@@ -114,16 +64,9 @@ class TrialRunner {
     rng_ = &rng;
     // Placement: the scene off its nominal pose (the demonstration's), about the work site.
     nominal_ = world_.scene_pose();
-    actual_ = nominal_;
-    if (opt_.randomize) {
-      const double dx = rng.Uniform(-opt_.placement_offset_m, opt_.placement_offset_m);
-      const double dy = rng.Uniform(-opt_.placement_offset_m, opt_.placement_offset_m);
-      const double yaw = rng.Uniform(-opt_.placement_yaw_deg, opt_.placement_yaw_deg) * kDeg;
-      const Vec3 work = world_.robot().execution().workspace_position;
-      const Quat dq(Eigen::AngleAxisd(yaw, kUp));
-      actual_.quat = (dq * nominal_.quat).normalized();
-      actual_.pos = dq * (nominal_.pos - work) + work + Vec3(dx, dy, 0);
-    }
+    actual_ = TrialScenePose(world_, opt_, &rng);
+    // The trial's own plan first (executor/plan.h): unreachable, the trial fails before a step.
+    if (opt_.check_plan && CheckPlan(&out)) return out;
     c_.Reset(actual_, kSettleS);
     c_.SetContacts(20000, 0.002, 0.3);
     time_s_ = 0;
@@ -167,6 +110,18 @@ class TrialRunner {
     if (task.skill == "PC-NC-a") return Detach(task, out);
     if (task.skill == "NC-NC") return Bring(task, out);
     out->failure = "no executor for skill " + task.skill;
+  }
+
+  /// True (and `out` failed with the plan's diagnosis) when the trial's plan is unreachable.
+  bool CheckPlan(TrialOutcome* out) const {
+    PlanOptions po;
+    po.error_scale = opt_.error_scale;
+    const Plan plan = PlanTasks(world_, model_, agents_, PlanPlacement{nominal_, actual_}, po);
+    if (plan.reachable()) return false;
+    out->failed_task = plan.first_unreachable()->index;
+    out->failure = PlanDiagnosis(plan);
+    out->success = false;
+    return true;
   }
 
   // ---- Stepping and recording ---------------------------------------------------------------
@@ -231,11 +186,9 @@ class TrialRunner {
   }
 
   bool MoveFree(const Pose& goal, double speed, TaskOutcome* out) {
-    const Pose start = c_.hand_target();
-    const double dist = (goal.pos - start.pos).norm();
-    const double ang = start.quat.angularDistance(goal.quat);
+    const FreeMotion motion = PlanFreeMotion(c_.hand_target(), goal, speed, c_.control_period_s());
     Vec3 f;
-    if (dist > kLongMoveM || ang > kLongTurnRad) {
+    if (motion.joint_space) {
       Eigen::VectorXd q_goal;
       if (!c_.SolveGlobal(goal, &q_goal)) {
         out->failure = "IK unreachable (free-space goal)";
@@ -250,16 +203,8 @@ class TrialRunner {
         if (TouchedInNoContact(out)) return false;
       }
     } else {
-      const int n = std::max(1, static_cast<int>(std::ceil(std::max(
-                                    dist / (speed * c_.control_period_s()),
-                                    ang / (0.5 * c_.control_period_s())))));
-      for (int i = 1; i <= n; ++i) {
-        const double a = static_cast<double>(i) / n;
-        Pose p;
-        p.pos = start.pos + a * (goal.pos - start.pos);
-        p.quat = start.quat.slerp(a, goal.quat).normalized();
-        if (!StepTo(p, &f, out, Vec3::Zero(), 0) || TouchedInNoContact(out)) return false;
-      }
+      for (int i = 1; i <= motion.steps; ++i)
+        if (!StepTo(motion.At(i), &f, out, Vec3::Zero(), 0) || TouchedInNoContact(out)) return false;
     }
     c_.Hold(4);
     time_s_ += 4 * c_.control_period_s();
@@ -289,13 +234,9 @@ class TrialRunner {
 
   void Grasp(const Task& task, TaskOutcome* out) {
     SetGraspPhysics(task);
-    // Grasp planning is out of scope (the paper uses a grasp library that localises the object):
-    // the demonstrated grasp, given in the scene frame, is carried to the object's actual pose.
-    const Vec3 approach = actual_.quat * task.approach_direction;
-    const Quat q = GraspOrientation(approach, actual_.quat * task.object_upright_direction);
-    const Pose pre{ToWorld(actual_, task.start_position), q};
-    const Pose grasp{ToWorld(actual_, task.end_position), q};
-    if (!MoveFree(pre, kFreeSpeedMps, out) || !MoveFree(grasp, kApproachSpeedMps, out)) {
+    // The demonstrated grasp carried to the object's actual pose (executor/plan.h).
+    const GraspTargets g = GraspPoses(task, actual_);
+    if (!MoveFree(g.pre, kFreeSpeedMps, out) || !MoveFree(g.grasp, kApproachSpeedMps, out)) {
       MarkLast(out);
       return;
     }
@@ -317,14 +258,8 @@ class TrialRunner {
     c_.RestoreSceneContacts();  // it lands on the scene's own contacts, not the hand's spring
     held_.clear();
     held_body_ = -1;
-    // By default the hand backs off along its own approach axis as it is now (a door turned the
-    // hand with it: the grasp's original approach would pull it sideways).
-    const Vec3 dir = task.defaulted.count("withdraw_direction")
-                         ? Vec3(-(c_.hand_target().quat * Vec3::UnitZ()))
-                         : Vec3(nominal_.quat * task.withdraw_direction);
-    Pose goal = c_.hand_target();
-    goal.pos += task.withdraw_distance_m * dir.normalized();
-    out->success = MoveFree(goal, kApproachSpeedMps, out);
+    // Back off along the hand's own approach axis by default (executor/plan.h).
+    out->success = MoveFree(WithdrawGoal(task, nominal_, c_.hand_target()), kApproachSpeedMps, out);
     if (out->success && !released.empty()) JudgeRelease(released, out);
     MarkLast(out);
   }
@@ -466,20 +401,15 @@ class TrialRunner {
   }
 
   void ApproachToContact(const Task& task, TaskOutcome* out) {
-    // NC-PC-a (PTG13): move along attach_direction toward the demonstrated end position; the
-    // force decides (F-s > delta-zero), the demonstrated end carries an error.
-    const Vec3 dir = (nominal_.quat * task.attach_direction).normalized();
-    const double dist = (task.end_position - task.start_position).dot(task.attach_direction);
-    LinearSkill("NC-PC-a", dir, dist, std::max(0.0, dist) + kApproachOvershootM,
-                dist - kContactExpectedWithinM, out);
+    // NC-PC-a (PTG13): along attach_direction toward the demonstrated end; the force decides.
+    const LinearSkillPath p = LinearSkillPathOf(task, nominal_);
+    LinearSkill("NC-PC-a", p.dir, p.goal_m, p.limit_m, p.slow_from_m, out);
   }
 
   void Detach(const Task& task, TaskOutcome* out) {
-    // PC-NC-a (PTG11): along detach_direction until the drag force is gone and the
-    // demonstrated distance is covered.
-    const Vec3 dir = (nominal_.quat * task.detach_direction).normalized();
-    const double dist = (task.end_position - task.start_position).dot(task.detach_direction);
-    LinearSkill("PC-NC-a", dir, dist, dist + 0.02, /*slow_from_m=*/1e9, out);
+    // PC-NC-a (PTG11): along detach_direction until the drag force is gone.
+    const LinearSkillPath p = LinearSkillPathOf(task, nominal_);
+    LinearSkill("PC-NC-a", p.dir, p.goal_m, p.limit_m, p.slow_from_m, out);
   }
 
   void Bring(const Task& task, TaskOutcome* out) {
@@ -502,13 +432,6 @@ class TrialRunner {
 
   // ---- Contact skills driven by trained agents (paper sections 4.2, 4.3) ---------------------
 
-  struct SkillFrame {
-    Eigen::Matrix3d r;  // agent -> world rotation
-    Vec3 origin;        // the hand's start (agent-frame origin)
-    Vec3 ToWorld(const Vec3& a) const { return origin + r * a; }
-    Quat QuatToWorld(const Quat& qa) const { return (Quat(r) * qa).normalized(); }
-  };
-
   void ContactSkill(const Task& task, TaskOutcome* out) {
     const SkillAgent* agent = agents_.For(task.skill);
     if (!agent || !agent->controller) {
@@ -527,56 +450,18 @@ class TrialRunner {
 
     const Vec3 hand0 = c_.hand_target().pos;
     const Quat q0 = c_.hand_target().quat;
-    // The base skill, decoded once (no string compare per step).
-    enum class Base { kPrismatic, kRevolute, kWipe };
-    const Base base = agent->base_skill == "PR-PR"   ? Base::kPrismatic
-                      : agent->base_skill == "RV-RV" ? Base::kRevolute
-                                                     : Base::kWipe;
-    SkillFrame frame;
-    frame.origin = hand0;
-    skills::Demonstration demo;
-    Vec3 axis_w = Vec3::Zero(), center_w = Vec3::Zero();  // RV-RV family: the demonstrated hinge
-    double goal_s = 0, tol_s = cfg.step_m;
-    int planned_steps = 0;
-    if (base == Base::kPrismatic) {
-      const Vec3 dir_s = task.skill == "OP-PR"   ? task.detach_direction
-                         : task.skill == "PR-OP" ? task.attach_direction
-                                                 : task.drawing_axis;
-      const Quat err = TiltRotation(dir_s, err_deg * kDeg, phi);
-      const Vec3 dir_w = nominal_.quat * (err * dir_s);
-      // Training: the demonstrated axis near +x (channel tilt + error); here it is +x exactly.
-      frame.r = FrameXZ(dir_w, kUp);
-      demo.direction = Vec3::UnitX();
-      goal_s = std::fabs((task.end_position - task.start_position).dot(dir_s));
-      planned_steps = static_cast<int>(std::ceil(goal_s / cfg.step_m)) + cfg.ramp_steps;
-    } else if (base == Base::kRevolute) {
-      const Quat err = TiltRotation(task.rotation_axis, err_deg * kDeg, phi);
-      axis_w = (nominal_.quat * (err * task.rotation_axis)).normalized();
-      center_w = ToWorld(nominal_, task.rotation_center_position);
-      // Training: hinge along +z, handle on +x of it, opening = negative turn about +z (tangent
-      // -y). Agent z = minus the (opening-positive) rotation axis, x = the radial direction.
-      Vec3 radial = hand0 - center_w;
-      radial -= radial.dot(axis_w) * axis_w;
-      frame.r = FrameXZ(radial, -axis_w);
-      demo.direction = -Vec3::UnitY();
-      goal_s = task.goal_angle_deg * kDeg;
-      tol_s = 1.0 * kDeg;  // as training's RV-RV
-      planned_steps = static_cast<int>(std::ceil(goal_s * task.rotation_radius / cfg.step_m)) +
-                      cfg.ramp_steps;
-    } else {  // PC1-PC1
-      const Quat err = TiltRotation(task.surface_normal, err_deg * kDeg, phi);
-      const Vec3 n_w = (nominal_.quat * (err * task.surface_normal)).normalized();
-      const Vec3 d_w = nominal_.quat * (err * task.wipe_direction);
-      // Training: normal near +z, wipe direction +x projected into the plane.
-      frame.r = FrameXZ(d_w - d_w.dot(n_w) * n_w, n_w);
-      demo.normal = Vec3::UnitZ();
-      demo.wipe_direction = Vec3::UnitX();
-      for (double travel = 0; travel < task.wipe_length_m - 1e-12; ++planned_steps)
-        travel += skills::StepLength(cfg, planned_steps);
-      goal_s = 0;
-      for (int t = 0; t < planned_steps; ++t) goal_s += skills::StepLength(cfg, t);
-      tol_s = 1e-9;
-    }
+    // The agent's frame, demonstration and goal from the demonstrated parameters
+    // (executor/plan.h: the plan derives the skill's path with the same function).
+    const ContactSkillSetup setup =
+        SetUpContactSkill(task, *agent, nominal_, hand0, err_deg, phi);
+    using Base = SkillBase;
+    const Base base = setup.base;  // decoded once (no string compare per step)
+    const SkillFrame& frame = setup.frame;
+    const skills::Demonstration& demo = setup.demo;
+    const Vec3& axis_w = setup.axis_w;  // RV-RV family: the demonstrated hinge
+    const Vec3& center_w = setup.center_w;
+    const double goal_s = setup.goal_s, tol_s = setup.tol_s;
+    const int planned_steps = setup.planned_steps;
     skills::AgentConfig run_cfg = cfg;
     const skills::AgentSpec spec = skills::MakeAgentSpec(run_cfg);
     std::vector<double> obs(spec.obs_dim), act(spec.act_dim);
@@ -606,10 +491,7 @@ class TrialRunner {
       // The arm turns the flange toward the agent's commanded orientation at a bounded rate: a
       // turn about the grasp centre swings the arm's links (a flange may sit 0.2 m behind
       // it) and a step turn shook the hand; the soft wrist of the turning skills absorbs the lag.
-      const Quat q_prev = c_.hand_target().quat;
-      const double turn = q_prev.angularDistance(target.quat);
-      if (turn > kMaxTurnPerStepRad)
-        target.quat = q_prev.slerp(kMaxTurnPerStepRad / turn, target.quat).normalized();
+      target.quat = LimitTurn(c_.hand_target().quat, target.quat);
       const Vec3 est_w = frame.r * (base == Base::kWipe ? state.n : state.c);
       Vec3 f;
       const bool ok = StepTo(target, &f, out, est_w, ObjectJointValue());
@@ -631,10 +513,7 @@ class TrialRunner {
         s = frame.r * state.c;
         u = axis_w;
         tt = u.cross(s).normalized();
-        Vec3 a = tool0 - center_w, b = tool - center_w;
-        a -= a.dot(axis_w) * axis_w;
-        b -= b.dot(axis_w) * axis_w;
-        pos_s = std::atan2(a.cross(b).dot(axis_w), a.dot(b));
+        pos_s = TurnAngle(axis_w, center_w, tool0, tool);
       } else {
         s = frame.r * state.d;
         u = frame.r * state.n;
@@ -806,7 +685,7 @@ class TrialRunner {
     Vec3 center_ = Vec3::Zero(), axis_ = Vec3::UnitX(), band_axis_ = Vec3::UnitZ();
   };
 
-  static Vec3 ToWorld(const Pose& scene, const Vec3& p) { return scene.quat * p + scene.pos; }
+  static Vec3 ToWorld(const Pose& scene, const Vec3& p) { return SceneToWorld(scene, p); }
 
   const World& world_;
   const TaskModel& model_;

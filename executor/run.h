@@ -79,6 +79,10 @@ struct RunOptions {
   double placement_yaw_deg = 2.0;    ///< ... and turned by up to this about z
   bool randomize = true;             ///< false: the nominal trial (no errors, mid parameters)
   int record_trials = 0;             ///< record step traces of the first N trials run
+  /// Plan each trial first (executor/plan.h, at its own placement): a trial whose plan is
+  /// unreachable fails at once, its failure the plan's diagnosis ("plan unreachable (...)"), no
+  /// task run.
+  bool check_plan = false;
   /// Called after every physics step of the recorded trials (rendering a video), with the
   /// trial index and the simulated time; may be empty. Runs on the trial's thread.
   std::function<void(int trial, double time_s, const mjModel*, const mjData*)> on_physics_step;

@@ -1,0 +1,647 @@
+#include "executor/plan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <Eigen/LU>
+
+#include "executor/hand_ik.h"
+#include "robots/ik.h"
+#include "skills/frames.h"
+
+namespace sa::executor {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+const Vec3 kUp = Vec3::UnitZ();
+}  // namespace
+
+// ---- How the run moves the hand ------------------------------------------------------------------
+
+Eigen::Matrix3d FrameXZ(const Vec3& x, const Vec3& z_hint) {
+  const Vec3 ex = x.normalized();
+  Vec3 ez = z_hint - z_hint.dot(ex) * ex;
+  if (ez.norm() < 1e-6) ez = Vec3::UnitX() - Vec3::UnitX().dot(ex) * ex;
+  ez.normalize();
+  Eigen::Matrix3d r;
+  r.col(0) = ex;
+  r.col(1) = ez.cross(ex);
+  r.col(2) = ez;
+  return r;
+}
+
+Quat TiltRotation(const Vec3& v, double angle, double phi) {
+  return Quat(Eigen::AngleAxisd(angle, skills::TiltAxis(v, phi)));
+}
+
+Quat GraspOrientation(const Vec3& approach, const Vec3& upright) {
+  const Vec3 z = approach.normalized();
+  Vec3 y = upright.cross(z);
+  if (y.norm() < 1e-6) y = Vec3::UnitX().cross(z);
+  y.normalize();
+  Eigen::Matrix3d r;
+  r.col(0) = y.cross(z);
+  r.col(1) = y;
+  r.col(2) = z;
+  return Quat(r).normalized();
+}
+
+Pose FreeMotion::At(int i) const {
+  const double a = static_cast<double>(i) / steps;
+  Pose p;
+  p.pos = start.pos + a * (goal.pos - start.pos);
+  p.quat = start.quat.slerp(a, goal.quat).normalized();
+  return p;
+}
+
+FreeMotion PlanFreeMotion(const Pose& start, const Pose& goal, double speed, double period) {
+  FreeMotion m;
+  m.start = start;
+  m.goal = goal;
+  const double dist = (goal.pos - start.pos).norm();
+  const double ang = start.quat.angularDistance(goal.quat);
+  m.joint_space = dist > kLongMoveM || ang > kLongTurnRad;
+  if (!m.joint_space)
+    m.steps = std::max(1, static_cast<int>(std::ceil(
+                              std::max(dist / (speed * period), ang / (0.5 * period)))));
+  return m;
+}
+
+GraspTargets GraspPoses(const Task& task, const Pose& scene) {
+  // Grasp planning is out of scope (the paper uses a grasp library that localises the object):
+  // the demonstrated grasp, given in the scene frame, is carried to the object's actual pose.
+  const Vec3 approach = scene.quat * task.approach_direction;
+  const Quat q = GraspOrientation(approach, scene.quat * task.object_upright_direction);
+  return {Pose{SceneToWorld(scene, task.start_position), q},
+          Pose{SceneToWorld(scene, task.end_position), q}};
+}
+
+Pose WithdrawGoal(const Task& task, const Pose& nominal, const Pose& hand) {
+  // By default the hand backs off along its own approach axis as it is now (a door turned the
+  // hand with it: the grasp's original approach would pull it sideways).
+  const Vec3 dir = task.defaulted.count("withdraw_direction")
+                       ? Vec3(-(hand.quat * Vec3::UnitZ()))
+                       : Vec3(nominal.quat * task.withdraw_direction);
+  Pose goal = hand;
+  goal.pos += task.withdraw_distance_m * dir.normalized();
+  return goal;
+}
+
+Quat LimitTurn(const Quat& from, const Quat& to) {
+  const double turn = from.angularDistance(to);
+  if (turn > kMaxTurnPerStepRad) return from.slerp(kMaxTurnPerStepRad / turn, to).normalized();
+  return to;
+}
+
+LinearSkillPath LinearSkillPathOf(const Task& task, const Pose& nominal) {
+  LinearSkillPath p;
+  if (task.skill == "NC-PC-a") {
+    // NC-PC-a (PTG13): move along attach_direction toward the demonstrated end position; the
+    // force decides (F-s > delta-zero), the demonstrated end carries an error.
+    p.dir = (nominal.quat * task.attach_direction).normalized();
+    p.goal_m = (task.end_position - task.start_position).dot(task.attach_direction);
+    p.limit_m = std::max(0.0, p.goal_m) + kApproachOvershootM;
+    p.slow_from_m = p.goal_m - kContactExpectedWithinM;
+  } else {
+    // PC-NC-a (PTG11): along detach_direction until the drag force is gone and the
+    // demonstrated distance is covered.
+    p.dir = (nominal.quat * task.detach_direction).normalized();
+    p.goal_m = (task.end_position - task.start_position).dot(task.detach_direction);
+    p.limit_m = p.goal_m + 0.02;
+    p.slow_from_m = 1e9;
+  }
+  return p;
+}
+
+SkillBase SkillBaseOf(const SkillAgent& agent) {
+  return agent.base_skill == "PR-PR"   ? SkillBase::kPrismatic
+         : agent.base_skill == "RV-RV" ? SkillBase::kRevolute
+                                       : SkillBase::kWipe;
+}
+
+ContactSkillSetup SetUpContactSkill(const Task& task, const SkillAgent& agent,
+                                    const Pose& nominal, const Vec3& hand0, double err_deg,
+                                    double phi) {
+  const skills::AgentConfig& cfg = agent.agent;
+  ContactSkillSetup s;
+  s.base = SkillBaseOf(agent);
+  s.frame.origin = hand0;
+  s.tol_s = cfg.step_m;
+  if (s.base == SkillBase::kPrismatic) {
+    const Vec3 dir_s = task.skill == "OP-PR"   ? task.detach_direction
+                       : task.skill == "PR-OP" ? task.attach_direction
+                                               : task.drawing_axis;
+    const Quat err = TiltRotation(dir_s, err_deg * kDeg, phi);
+    const Vec3 dir_w = nominal.quat * (err * dir_s);
+    // Training: the demonstrated axis near +x (channel tilt + error); here it is +x exactly.
+    s.frame.r = FrameXZ(dir_w, kUp);
+    s.demo.direction = Vec3::UnitX();
+    s.goal_s = std::fabs((task.end_position - task.start_position).dot(dir_s));
+    s.planned_steps = static_cast<int>(std::ceil(s.goal_s / cfg.step_m)) + cfg.ramp_steps;
+  } else if (s.base == SkillBase::kRevolute) {
+    const Quat err = TiltRotation(task.rotation_axis, err_deg * kDeg, phi);
+    s.axis_w = (nominal.quat * (err * task.rotation_axis)).normalized();
+    s.center_w = SceneToWorld(nominal, task.rotation_center_position);
+    // Training: hinge along +z, handle on +x of it, opening = negative turn about +z (tangent
+    // -y). Agent z = minus the (opening-positive) rotation axis, x = the radial direction.
+    Vec3 radial = hand0 - s.center_w;
+    radial -= radial.dot(s.axis_w) * s.axis_w;
+    s.frame.r = FrameXZ(radial, -s.axis_w);
+    s.demo.direction = -Vec3::UnitY();
+    s.goal_s = task.goal_angle_deg * kDeg;
+    s.tol_s = 1.0 * kDeg;  // as training's RV-RV
+    s.planned_steps = static_cast<int>(std::ceil(s.goal_s * task.rotation_radius / cfg.step_m)) +
+                      cfg.ramp_steps;
+  } else {  // PC1-PC1
+    const Quat err = TiltRotation(task.surface_normal, err_deg * kDeg, phi);
+    const Vec3 n_w = (nominal.quat * (err * task.surface_normal)).normalized();
+    const Vec3 d_w = nominal.quat * (err * task.wipe_direction);
+    // Training: normal near +z, wipe direction +x projected into the plane.
+    s.frame.r = FrameXZ(d_w - d_w.dot(n_w) * n_w, n_w);
+    s.demo.normal = Vec3::UnitZ();
+    s.demo.wipe_direction = Vec3::UnitX();
+    for (double travel = 0; travel < task.wipe_length_m - 1e-12; ++s.planned_steps)
+      travel += skills::StepLength(cfg, s.planned_steps);
+    s.goal_s = 0;
+    for (int t = 0; t < s.planned_steps; ++t) s.goal_s += skills::StepLength(cfg, t);
+    s.tol_s = 1e-9;
+  }
+  return s;
+}
+
+double TurnAngle(const Vec3& axis, const Vec3& center, const Vec3& p0, const Vec3& p) {
+  Vec3 a = p0 - center, b = p - center;
+  a -= a.dot(axis) * axis;
+  b -= b.dot(axis) * axis;
+  return std::atan2(a.cross(b).dot(axis), a.dot(b));
+}
+
+// ---- The plan ------------------------------------------------------------------------------------
+
+bool Plan::reachable() const { return first_unreachable() == nullptr; }
+
+const TaskPlan* Plan::first_unreachable() const {
+  for (const TaskPlan& t : tasks)
+    if (!t.reachable) return &t;
+  return nullptr;
+}
+
+Pose TrialScenePose(const World& world, const RunOptions& opt, Rng* rng) {
+  const Pose& nominal = world.scene_pose();
+  if (!opt.randomize) return nominal;
+  const double dx = rng->Uniform(-opt.placement_offset_m, opt.placement_offset_m);
+  const double dy = rng->Uniform(-opt.placement_offset_m, opt.placement_offset_m);
+  const double yaw = rng->Uniform(-opt.placement_yaw_deg, opt.placement_yaw_deg) * kDeg;
+  const Vec3 work = world.robot().execution().workspace_position;
+  const Quat dq(Eigen::AngleAxisd(yaw, kUp));
+  Pose actual;
+  actual.quat = (dq * nominal.quat).normalized();
+  actual.pos = dq * (nominal.pos - work) + work + Vec3(dx, dy, 0);
+  return actual;
+}
+
+PlanPlacement NominalPlacement(const World& world) { return {world.scene_pose(), world.scene_pose()}; }
+
+namespace {
+
+/// Walks the task model's hand targets, solving each as the run would.
+class Planner {
+ public:
+  Planner(const World& world, const TaskModel& model, const AgentSet& agents,
+          const PlanPlacement& placement, const PlanOptions& options)
+      : robot_(world.robot()),
+        model_(model),
+        agents_(agents),
+        nominal_(placement.nominal),
+        actual_(placement.actual),
+        opt_(options),
+        ik_(world.robot_ptr()) {
+    double period = 0.05;  // as RunTasks: the agents' control period on the carrier's substeps
+    for (const SkillAgent& a : agents.agents) period = a.control_period_s;
+    const double step = world.model()->opt.timestep;
+    dt_ = std::max(1, static_cast<int>(std::lround(period / step))) * step;
+    ik_.Reseed(robot_.ik_options().seed);
+    rule_ = HandIkRuleFor(robot_);
+    q_ = robot_.home();
+    hand_ = ik_.ToolPose(q_);
+    tracked_.q.resize(robot_.dof());
+    resolved_.q.resize(robot_.dof());
+  }
+
+  Plan Run() {
+    Plan plan;
+    plan.task_model = model_.file;
+    plan.robot = robot_.name();
+    plan.placement = {nominal_, actual_};
+    for (const Task& task : model_.tasks) {
+      TaskPlan tp;
+      tp.index = task.index;
+      tp.skill = task.skill;
+      tp.written = task.written;
+      tp.where = task.where;
+      tp_ = &tp;
+      PlanTask(task);
+      tp_ = nullptr;
+      // The next task starts from where this one would have ended; after a miss its first pose
+      // is solved globally (the configuration the miss left is no guide).
+      if (!tp.reachable) lost_ = true;
+      plan.tasks.push_back(std::move(tp));
+    }
+    return plan;
+  }
+
+ private:
+  void PlanTask(const Task& task) {
+    if (task.is_grasp()) return Grasp(task);
+    if (task.is_release()) return Free(WithdrawGoal(task, nominal_, hand_), kApproachSpeedMps, "retreat");
+    if (!BaseSkillOf(task.skill).empty()) return Contact(task);
+    if (task.skill == "NC-PC-a") return Linear(task, "place");
+    if (task.skill == "PC-NC-a") return Linear(task, "lift");
+    if (task.skill == "NC-NC") return Bring(task);
+  }
+
+  // ---- Solving ----------------------------------------------------------------------------------
+
+  /// Records a reached configuration's figures.
+  void Reached(const std::string& what, const Pose& target, double progress) {
+    PlannedPose p;
+    p.what = what;
+    p.target = target;
+    p.progress = progress;
+    p.reached = true;
+    p.margin = Margin(q_, &p.margin_joint, &p.margin_fraction);
+    const Eigen::MatrixXd jac = ik_.ToolJacobian(q_);
+    p.manipulability = std::sqrt(std::max(0.0, (jac * jac.transpose()).determinant()));
+    ++tp_->poses;
+    if (p.margin_fraction < tp_->min_margin_fraction) {
+      tp_->min_margin_fraction = p.margin_fraction;
+      tp_->min_margin = p.margin;
+      tp_->margin_joint = p.margin_joint >= 0 ? robot_.joints()[p.margin_joint].name : "";
+      tp_->margin_prismatic =
+          p.margin_joint >= 0 && robot_.joints()[p.margin_joint].kind == robots::JointKind::kPrismatic;
+    }
+    tp_->min_manipulability = std::min(tp_->min_manipulability, p.manipulability);
+    if (opt_.keep_poses) {
+      p.q = q_;
+      tp_->pose_list.push_back(p);
+    }
+  }
+
+  /// The distance of q's joint nearest its limit, relative to its range (so that metres and
+  /// radians compare), to that limit in its unit (continuous joints have none).
+  double Margin(const Eigen::VectorXd& q, int* joint, double* fraction = nullptr) const {
+    double best = std::numeric_limits<double>::infinity(), best_fraction = best;
+    *joint = -1;
+    for (int i = 0; i < robot_.dof(); ++i) {
+      const robots::IkJoint& j = robot_.joints()[i];
+      if (j.kind == robots::JointKind::kContinuous || !(j.upper > j.lower)) continue;
+      const double d = std::min(q[i] - j.lower, j.upper - q[i]);
+      const double f = d / (j.upper - j.lower);
+      if (f < best_fraction) {
+        best_fraction = f;
+        best = d;
+        *joint = i;
+      }
+    }
+    if (fraction) *fraction = best_fraction;
+    return best;
+  }
+
+  void Missed(const std::string& what, const Pose& target, double progress,
+              const robots::IkResult& best, const char* how) {
+    PlanFailure& f = tp_->failure;
+    tp_->reachable = false;
+    f.pose = tp_->poses;
+    f.what = what;
+    f.progress = progress;
+    f.target = target;
+    f.target_scene = nominal_.quat.conjugate() * (target.pos - nominal_.pos);
+    int j = -1;
+    f.joint_distance = Margin(best.q, &j);
+    if (j >= 0) {
+      const robots::IkJoint& joint = robot_.joints()[j];
+      f.joint = joint.name;
+      f.prismatic = joint.kind == robots::JointKind::kPrismatic;
+      f.joint_limit = best.q[j] - joint.lower < joint.upper - best.q[j] ? joint.lower : joint.upper;
+    }
+    f.pos_err_m = best.pos_err_m;
+    f.rot_err_rad = best.rot_err_rad;
+    f.how = how;
+    if (opt_.keep_poses) {
+      PlannedPose p;
+      p.what = what;
+      p.target = target;
+      p.progress = progress;
+      p.margin = f.joint_distance;
+      p.margin_joint = j;
+      p.q = best.q;
+      tp_->pose_list.push_back(p);
+    }
+  }
+
+  /// Counts a pose of the task's path after its first miss (not solved).
+  void Skipped() { ++tp_->failure.poses; }
+
+  /// A control step's target, tracked with the run's step rule.
+  bool Track(const std::string& what, const Pose& target, double progress) {
+    if (!tp_->reachable) {
+      Skipped();
+      hand_ = target;
+      return true;
+    }
+    if (lost_) return Global(what, target, progress, robot_.home());
+    const HandStep s = SolveHandStep(ik_, rule_, target, q_, dt_, &tracked_, &resolved_);
+    if (s == HandStep::kUnreachable) {
+      Missed(what, target, progress, tracked_, "tracking");
+      hand_ = target;
+      return false;
+    }
+    q_ = s == HandStep::kTracked ? tracked_.q : resolved_.q;
+    robot_.Clamp(q_);
+    hand_ = target;
+    Reached(what, target, progress);
+    return true;
+  }
+
+  /// A global solve seeded from `seed` (the run's joint-space moves seed from the current
+  /// joint targets); the commanded pose becomes the tool's pose at the solution.
+  bool Global(const std::string& what, const Pose& target, double progress,
+              const Eigen::VectorXd& seed) {
+    if (!tp_->reachable) {
+      Skipped();
+      hand_ = target;
+      return true;
+    }
+    ik_.Solve(target, seed, &resolved_);
+    lost_ = false;
+    if (resolved_.status != robots::IkStatus::kConverged) {
+      Missed(what, target, progress, resolved_, "global solve");
+      hand_ = target;
+      return false;
+    }
+    q_ = resolved_.q;
+    hand_ = ik_.ToolPose(q_);
+    Reached(what, target, progress);
+    return true;
+  }
+
+  /// A free-space move as the run's MoveFree makes it.
+  void Free(const Pose& goal, double speed, const std::string& what) {
+    const FreeMotion m = PlanFreeMotion(hand_, goal, speed, dt_);
+    if (m.joint_space) {
+      Global(what, goal, 0, lost_ ? robot_.home() : q_);
+      return;
+    }
+    for (int i = 1; i <= m.steps; ++i) Track(what, m.At(i), 0);
+  }
+
+  // ---- The tasks ----------------------------------------------------------------------------------
+
+  void Grasp(const Task& task) {
+    // As the run's SetGraspPhysics: the wrist of the first contact skill carried after the grasp.
+    for (size_t i = task.index + 1; i < model_.tasks.size(); ++i) {
+      if (model_.tasks[i].is_release()) break;
+      if (const SkillAgent* a = agents_.For(model_.tasks[i].skill)) {
+        rule_ = HandIkRuleFor(robot_, a->wrist_stiffness_nm_per_rad);
+        break;
+      }
+    }
+    const GraspTargets g = GraspPoses(task, actual_);
+    Free(g.pre, kFreeSpeedMps, "pre-grasp");
+    Free(g.grasp, kApproachSpeedMps, "approach");
+  }
+
+  void Bring(const Task& task) {
+    Pose goal = hand_;
+    for (size_t k = 0; k < task.hand_trajectory.size(); ++k) {
+      goal.pos = SceneToWorld(nominal_, task.hand_trajectory[k]);
+      Free(goal, kFreeSpeedMps, "via " + std::to_string(k + 1));
+    }
+    goal.pos = SceneToWorld(nominal_, task.end_position);
+    Free(goal, kFreeSpeedMps, "bring end");
+  }
+
+  void Linear(const Task& task, const std::string& what) {
+    // The run's LinearSkill steps with the agents' step and ramp, creeping toward an expected
+    // contact; the plan follows it to the demonstrated end.
+    const LinearSkillPath path = LinearSkillPathOf(task, nominal_);
+    const skills::AgentConfig steps;
+    Pose target = hand_;
+    const Vec3 start = hand_.pos;
+    double commanded = 0;
+    for (int k = 0; commanded < path.goal_m - 1e-9; ++k) {
+      commanded += commanded >= path.slow_from_m ? kContactStepM : skills::StepLength(steps, k);
+      target.pos = start + std::min(commanded, path.goal_m) * path.dir;
+      Track(what, target, std::min(commanded, path.goal_m));
+    }
+    tp_->path_end = path.goal_m;
+  }
+
+  void Contact(const Task& task) {
+    const SkillAgent* agent = agents_.For(task.skill);
+    if (!agent) return;
+    const skills::AgentConfig& cfg = agent->agent;
+    const double max_err_deg = opt_.error_scale * agent->max_error_deg;
+    const Vec3 hand0 = hand_.pos;
+    const Quat q0 = hand_.quat;
+    const ContactSkillSetup s = SetUpContactSkill(task, *agent, nominal_, hand0, 0, 0);
+    if (s.base == SkillBase::kPrismatic) {
+      // The agent measures its travel along its own estimate, off by up to the error range.
+      const Vec3 dir = s.frame.r.col(0);
+      const double end = s.goal_s / std::cos(std::min(max_err_deg, 89.0) * kDeg) + s.tol_s;
+      tp_->path_end = end;
+      double travel = 0;
+      for (int k = 0; travel < end - 1e-9; ++k) {
+        travel = std::min(end, travel + skills::StepLength(cfg, k));
+        Track("travel", Pose{hand0 + travel * dir, q0}, travel);
+      }
+    } else if (s.base == SkillBase::kRevolute) {
+      const double end = ArcEnd(task, *agent, s, hand0, max_err_deg);
+      tp_->path_end = end / kDeg;
+      const Vec3 radial = hand0 - s.center_w;
+      const double radius = (radial - radial.dot(s.axis_w) * s.axis_w).norm();
+      double angle = 0;
+      Quat q_cmd = q0;
+      for (int k = 0; angle < end - 1e-9; ++k) {
+        angle = std::min(end, angle + skills::StepLength(cfg, k) / std::max(radius, 1e-3));
+        const Eigen::AngleAxisd turn(angle, s.axis_w);
+        // The hand turns with the handle, its commanded orientation at the run's bounded rate.
+        q_cmd = LimitTurn(q_cmd, (Quat(turn) * q0).normalized());
+        Track("arc", Pose{s.center_w + turn * radial, q_cmd}, angle / kDeg);
+      }
+    } else {
+      // The wipe: the planned travel along the strip, the target pressed into the board by the
+      // spring the target force takes (the commanded pose lies behind the contact).
+      const Vec3 d = s.frame.r.col(0), n = s.frame.r.col(2);
+      const double press = agent->coupling_stiffness_n_per_m > 0
+                               ? task.target_force_n / agent->coupling_stiffness_n_per_m
+                               : 0.0;
+      tp_->path_end = s.goal_s;
+      double travel = 0;
+      for (int k = 0; k < s.planned_steps; ++k) {
+        travel += skills::StepLength(cfg, k);
+        Track("strip", Pose{hand0 + travel * d - press * n, q0}, travel);
+      }
+    }
+  }
+
+  /// The door's arc end (rad about the true hinge): the worst case, over the tilt azimuths, of
+  /// the true turn at which the turn measured about the hinge tilted by the error range (as the
+  /// run measures it: about its demonstrated, erroneous axis) reaches the goal plus its
+  /// tolerance.
+  double ArcEnd(const Task& task, const SkillAgent& agent, const ContactSkillSetup& s,
+                const Vec3& hand0, double max_err_deg) const {
+    const double want = s.goal_s + s.tol_s;
+    double end = want;
+    if (max_err_deg <= 0) return end;
+    constexpr int kAzimuths = 12;
+    constexpr double kStepRad = 0.05 * kDeg;
+    const Vec3 radial = hand0 - s.center_w;
+    for (int i = 0; i < kAzimuths; ++i) {
+      const double phi = 2 * kPi * i / kAzimuths;
+      const ContactSkillSetup e = SetUpContactSkill(task, agent, nominal_, hand0, max_err_deg, phi);
+      for (double a = want; a < want + 45 * kDeg; a += kStepRad) {
+        const Vec3 p = s.center_w + Eigen::AngleAxisd(a, s.axis_w) * radial;
+        if (TurnAngle(e.axis_w, e.center_w, hand0, p) >= want) {
+          end = std::max(end, a);
+          break;
+        }
+      }
+    }
+    return end;
+  }
+
+  const robots::Robot& robot_;
+  const TaskModel& model_;
+  const AgentSet& agents_;
+  Pose nominal_, actual_;
+  PlanOptions opt_;
+  robots::IkSolver ik_;
+  HandIkRule rule_;
+  double dt_ = 0.05;
+  Eigen::VectorXd q_;
+  Pose hand_;
+  robots::IkResult tracked_, resolved_;
+  TaskPlan* tp_ = nullptr;
+  bool lost_ = false;
+};
+
+}  // namespace
+
+Plan PlanTasks(const World& world, const TaskModel& model, const AgentSet& agents,
+               const PlanPlacement& placement, const PlanOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Planner planner(world, model, agents, placement, options);
+  Plan plan = planner.Run();
+  plan.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return plan;
+}
+
+namespace {
+
+std::string Fmt(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+/// A joint distance in its unit: deg for revolute joints, mm for prismatic ones.
+std::string JointAmount(double v, bool prismatic) {
+  return prismatic ? Fmt("%.1f mm", 1e3 * v) : Fmt("%.1f deg", v / kDeg);
+}
+
+}  // namespace
+
+std::string PlanDiagnosis(const Plan& plan) {
+  const TaskPlan* t = plan.first_unreachable();
+  if (!t) return "";
+  const PlanFailure& f = t->failure;
+  // The measured values go inside the one pair of parentheses (FailureKind keeps "plan
+  // unreachable" alone): brackets within.
+  const std::string file = std::filesystem::path(t->where).filename().string();
+  std::string s = "plan unreachable (task " + std::to_string(t->index) + " " + t->skill +
+                  (t->written != t->skill ? " " + t->written : "") + " at " + file + ": " +
+                  f.what + " pose " + std::to_string(f.pose + 1) + " of " +
+                  std::to_string(f.pose + 1 + f.poses);
+  if (f.what == "arc") s += Fmt(", %.1f deg of %.1f", f.progress, t->path_end);
+  if (f.what == "travel" || f.what == "strip" || f.what == "place" || f.what == "lift")
+    s += Fmt(", %.0f mm of %.0f", 1e3 * f.progress, 1e3 * t->path_end);
+  s += Fmt("; hand at [%.3f, %.3f, %.3f] m in the world", f.target.pos.x(), f.target.pos.y(),
+           f.target.pos.z());
+  s += Fmt(", [%.3f, %.3f, %.3f] m in the scene", f.target_scene.x(), f.target_scene.y(),
+           f.target_scene.z());
+  const Quat& q = f.target.quat;
+  s += ", quat [" + Fmt("%.3f, %.3f, ", q.w(), q.x()) + Fmt("%.3f, %.3f]", q.y(), q.z());
+  if (!f.joint.empty())
+    s += "; " + f.joint + " " + JointAmount(f.joint_distance, f.prismatic) + " from its limit " +
+         JointAmount(f.joint_limit, f.prismatic);
+  s += Fmt("; the best solution misses by %.1f mm / %.1f deg", 1e3 * f.pos_err_m,
+           f.rot_err_rad / kDeg) +
+       ", " + f.how + ")";
+  return s;
+}
+
+Json PlanJson(const Plan& plan) {
+  Json j;
+  j["task_model"] = plan.task_model;
+  j["robot"] = plan.robot;
+  j["reachable"] = plan.reachable();
+  auto pose_json = [](const Pose& p) {
+    Json o;
+    Json pos = Json::MakeArray(), quat = Json::MakeArray();
+    for (int i = 0; i < 3; ++i) pos.Push(p.pos[i]);
+    for (double v : {p.quat.w(), p.quat.x(), p.quat.y(), p.quat.z()}) quat.Push(v);
+    o["pos"] = pos;
+    o["quat"] = quat;
+    return o;
+  };
+  j["scene_pose"] = pose_json(plan.placement.nominal);
+  Json tasks = Json::MakeArray();
+  for (const TaskPlan& t : plan.tasks) {
+    Json tj;
+    tj["index"] = t.index;
+    tj["skill"] = t.skill;
+    tj["written"] = t.written;
+    tj["where"] = t.where;
+    tj["reachable"] = t.reachable;
+    tj["poses"] = t.poses;
+    if (std::isfinite(t.min_margin)) {
+      tj["min_margin"] = t.min_margin;
+      tj["min_margin_unit"] = t.margin_prismatic ? "m" : "rad";
+      tj["min_margin_fraction"] = t.min_margin_fraction;
+      tj["margin_joint"] = t.margin_joint;
+    }
+    if (std::isfinite(t.min_manipulability)) tj["min_manipulability"] = t.min_manipulability;
+    if (t.path_end != 0) tj["path_end"] = t.path_end;
+    if (!t.reachable) {
+      const PlanFailure& f = t.failure;
+      Json fj;
+      fj["pose"] = f.pose;
+      fj["what"] = f.what;
+      fj["progress"] = f.progress;
+      fj["target_world"] = pose_json(f.target);
+      Json sc = Json::MakeArray();
+      for (int i = 0; i < 3; ++i) sc.Push(f.target_scene[i]);
+      fj["target_scene_pos"] = sc;
+      fj["joint"] = f.joint;
+      fj["joint_limit"] = f.joint_limit;
+      fj["joint_distance"] = f.joint_distance;
+      fj["pos_err_m"] = f.pos_err_m;
+      fj["rot_err_rad"] = f.rot_err_rad;
+      fj["solve"] = f.how;
+      tj["first_unreachable"] = fj;
+    }
+    tasks.Push(tj);
+  }
+  j["tasks"] = tasks;
+  const std::string why = PlanDiagnosis(plan);
+  if (!why.empty()) j["diagnosis"] = why;
+  j["wall_time_s"] = plan.wall_time_s;
+  return j;
+}
+
+}  // namespace sa::executor
