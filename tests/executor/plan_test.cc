@@ -205,7 +205,7 @@ TEST(Plan, DoorTurned120DegOnFetchIsUnreachableWhereTheSweepStops) {
   ASSERT_NE(t, nullptr);
   EXPECT_EQ(t->index, 1);
   // The arc planned past the goal by the trained error's margin.
-  EXPECT_GT(t->path_end, 121.0);
+  EXPECT_GT(t->path_end, 121.5);  // 122.6: the 15 deg error adds 1.6 deg to the 1 deg tolerance
   const PlanFailure& f = t->failure;
   const PlannedPose& grasp = p.plan.tasks[0].pose_list.back();
   const auto [deg, q] = SweepDoor(*p.world, p.model.tasks[1], grasp.q, grasp.target, 122);
