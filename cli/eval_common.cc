@@ -111,25 +111,26 @@ std::unique_ptr<policies::Controller> MakeController(const envs::EnvConfig& cfg,
   return envs::MakeBaseline(baseline, cfg);
 }
 
-void PrintSummaryTable(const std::vector<envs::EvalResult>& results) {
+void PrintSummaryTable(const std::vector<envs::EvalResult>& results, std::FILE* out) {
   if (results.empty()) return;
   const bool pc1 = results[0].skill == skills::ContactSkill::kPc1Pc1;
-  std::printf("%-8s %-16s %8s %8s %10s %10s", "env", "controller", "episodes", "success",
-              "mean|f|N", "p95peakN");
+  std::fprintf(out, "%-8s %-16s %8s %8s %10s %10s", "env", "controller", "episodes", "success",
+               "mean|f|N", "p95peakN");
   if (pc1)
-    std::printf(" %9s %8s %9s\n", "rmseN", "detach", "overforce");
+    std::fprintf(out, " %9s %8s %9s\n", "rmseN", "detach", "overforce");
   else
-    std::printf(" %11s %8s\n", "dirErrDeg", "penalty");
+    std::fprintf(out, " %11s %8s\n", "dirErrDeg", "penalty");
   for (const auto& r : results) {
     const auto& s = r.summary;
-    std::printf("%-8s %-16s %8d %8.3f %10.2f %10.2f", skills::Name(r.skill), r.controller.c_str(),
-                s.episodes, s.success_rate, s.mean_abs_force_n, s.p95_peak_force_n);
+    std::fprintf(out, "%-8s %-16s %8d %8.3f %10.2f %10.2f", skills::Name(r.skill),
+                 r.controller.c_str(), s.episodes, s.success_rate, s.mean_abs_force_n,
+                 s.p95_peak_force_n);
     if (pc1)
-      std::printf(" %9.2f %8.3f %9.3f\n", s.force_rmse_n, s.detach_rate, s.overforce_rate);
+      std::fprintf(out, " %9.2f %8.3f %9.3f\n", s.force_rmse_n, s.detach_rate, s.overforce_rate);
     else
-      std::printf(" %11.2f %8.3f\n", s.final_dir_error_deg, s.overforce_rate);
+      std::fprintf(out, " %11.2f %8.3f\n", s.final_dir_error_deg, s.overforce_rate);
   }
-  std::fflush(stdout);
+  std::fflush(out);
 }
 
 namespace {
@@ -172,7 +173,7 @@ std::vector<std::string> BaselineNames(const envs::EnvConfig& cfg) {
 
 void WriteReport(const std::string& dir, const std::string& env_path, const envs::EnvConfig& cfg,
                  const policies::Controller& extra, const envs::EvalResult& main_result,
-                 int threads) {
+                 int threads, std::FILE* human) {
   std::filesystem::create_directories(dir);
   std::vector<std::unique_ptr<policies::Controller>> ctrls;
   for (const auto& n : BaselineNames(cfg)) ctrls.push_back(envs::MakeBaseline(n, cfg));
@@ -231,9 +232,9 @@ void WriteReport(const std::string& dir, const std::string& env_path, const envs
   data["runs"] = runs;
   const std::string data_path = dir + "/data.json";
   WriteJson(data_path, data);
-  std::printf("report comparison (%d episodes, seed %llu):\n", main_result.options.episodes,
-              static_cast<unsigned long long>(main_result.options.seed));
-  PrintSummaryTable(table);
+  std::fprintf(human, "report comparison (%d episodes, seed %llu):\n", main_result.options.episodes,
+               static_cast<unsigned long long>(main_result.options.seed));
+  PrintSummaryTable(table, human);
   const std::string cmd = "/usr/bin/python3 '" + SourceDir() + "/scripts/report.py' '" + data_path +
                           "' '" + dir + "'";
   if (std::system(cmd.c_str()) != 0) throw JobFailed("report: " + cmd + " failed");

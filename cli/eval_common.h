@@ -2,6 +2,7 @@
 // printing the metrics table, and writing the HTML report.
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,13 +30,14 @@ policies::Precision ParsePrecisionFlag(const std::string& value);
 void CheckPolicyFitsEnv(const envs::EnvConfig& cfg, const std::string& file,
                         const policies::Policy& policy);
 
-/// One row per result: controller, success rate, forces and the env's specific metrics.
-void PrintSummaryTable(const std::vector<envs::EvalResult>& results);
+/// One row per result to `out`: controller, success rate, forces and the env's specific metrics.
+void PrintSummaryTable(const std::vector<envs::EvalResult>& results, std::FILE* out);
 
 /// Writes DIR/index.html with PNG plots: force profiles, direction estimates, and success rate
-/// against the error angle for the baselines and `extra` (if it is not a baseline).
+/// against the error angle for the baselines and `extra` (if it is not a baseline); the
+/// comparison table goes to `human`.
 void WriteReport(const std::string& dir, const std::string& env_path, const envs::EnvConfig& cfg,
                  const policies::Controller& extra, const envs::EvalResult& main_result,
-                 int threads);
+                 int threads, std::FILE* human);
 
 }  // namespace sa::cli

@@ -15,25 +15,19 @@ std::vector<Verb>& VerbRegistry() {
   return verbs;
 }
 
-CLI::Option* AddNumberList(CLI::App* cmd, const std::string& name, std::vector<double>& out,
-                           const std::string& help) {
-  // Runs on each item after the split; its message follows the option name in CLI11's error.
-  const CLI::Validator number(
-      [](std::string& item) {
-        double value = 0;
-        return CLI::detail::lexical_cast(item, value) ? std::string()
-                                                      : "'" + item + "' is not a number";
-      },
-      "");
-  return cmd->add_option(name, out, help)->delimiter(',')->allow_extra_args(false)->check(number);
+namespace {
+
+/// False (naming them) when a verb declared a numeric option without its range: every numeric
+/// flag must refuse NaN, infinities and values out of range (AddNumber, cli/options_common.h).
+bool EveryNumericOptionHasARange(const CLI::App& app) {
+  const std::vector<std::string> undeclared = UndeclaredNumericOptions(app);
+  for (const std::string& option : undeclared)
+    std::cerr << "skillagent: internal error: numeric option `" << option
+              << "` has no declared range (add it with AddNumber or AddNumberList)\n";
+  return undeclared.empty();
 }
 
-std::string NumberListText(const std::vector<double>& v) {
-  std::ostringstream out;
-  for (size_t i = 0; i < v.size(); ++i) out << (i ? "," : "") << v[i];
-  return out.str();
-}
-
+}  // namespace
 }  // namespace sa::cli
 
 int main(int argc, char** argv) {
@@ -60,6 +54,7 @@ int main(int argc, char** argv) {
     }
     v.setup(*sub);
   }
+  if (!sa::cli::EveryNumericOptionHasARange(app)) return 1;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -3,10 +3,11 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "cli/options_common.h"
 
 namespace sa::cli {
 
@@ -27,16 +28,6 @@ struct VerbRegistrar {
     VerbRegistry().push_back({std::move(name), std::move(setup)});
   }
 };
-
-/// Adds the option `name` (e.g. "--pos") taking a comma-separated list of numbers ("0.6,0,0.5"),
-/// split by CLI11's delimiter into `out` (kept as it is when the option is not given; repeated
-/// options append). An item that is not a number is refused while parsing, exit 2, naming the
-/// option and the item: "--pos: 'x' is not a number". CLI11 skips empty items ("1,,2" is 1,2).
-CLI::Option* AddNumberList(CLI::App* cmd, const std::string& name, std::vector<double>& out,
-                           const std::string& help);
-
-/// "0.6,0,0.5": a list of numbers as given on the command line (for messages).
-std::string NumberListText(const std::vector<double>& v);
 
 }  // namespace sa::cli
 

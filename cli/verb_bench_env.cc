@@ -16,7 +16,7 @@ namespace {
 
 struct BenchEnvArgs {
   std::string env;
-  std::vector<double> threads = {1, 2};
+  std::vector<int> threads = {1, 2};
   int envs_per_thread = 8;
   int steps = 400;  // control steps per env
   int repeats = 3;
@@ -59,11 +59,7 @@ BenchRow Measure(const envs::EnvConfig& cfg, int threads, const BenchEnvArgs& a)
 
 void RunBenchEnv(const BenchEnvArgs& a) {
   envs::EnvConfig cfg = envs::LoadEnvConfig(a.env);
-  std::vector<int> threads;
-  for (double t : a.threads) {
-    if (t < 1 || t != static_cast<int>(t)) throw InputError("--threads: positive integers");
-    threads.push_back(static_cast<int>(t));
-  }
+  const std::vector<int>& threads = a.threads;
   Json out;
   out["env"] = skills::Name(cfg.common.skill);
   out["envs_per_thread"] = a.envs_per_thread;
@@ -93,16 +89,17 @@ void RunBenchEnv(const BenchEnvArgs& a) {
     med[std::to_string(threads[k])] = sps[k][sps[k].size() / 2];
   }
   out["median_control_steps_per_s"] = med;
-  std::printf("%s: substeps/step %d;", skills::Name(cfg.common.skill), cfg.common.substeps);
+  std::FILE* human = HumanFile(a.json);
+  std::fprintf(human, "%s: substeps/step %d;", skills::Name(cfg.common.skill), cfg.common.substeps);
   for (size_t k = 0; k < threads.size(); ++k)
-    std::printf(" %d thread(s): %.0f steps/s (median of %d);", threads[k], sps[k][sps[k].size() / 2],
-                a.repeats);
+    std::fprintf(human, " %d thread(s): %.0f steps/s (median of %d);", threads[k],
+                 sps[k][sps[k].size() / 2], a.repeats);
   if (threads.size() == 2) {
     const double ratio = sps[1][sps[1].size() / 2] / sps[0][sps[0].size() / 2];
     out["speedup"] = ratio;
-    std::printf(" speedup %.2fx", ratio);
+    std::fprintf(human, " speedup %.2fx", ratio);
   }
-  std::printf("\n");
+  std::fprintf(human, "\n");
   if (!a.json.empty()) WriteJson(a.json, out);
 }
 
@@ -110,11 +107,11 @@ void SetupBenchEnv(CLI::App& app) {
   auto args = std::make_shared<BenchEnvArgs>();
   auto* cmd = app.add_subcommand("env", "Env stepping speed and the share of time in mj_step");
   cmd->add_option("--env", args->env, "Env config")->required();
-  AddNumberList(cmd, "--threads", args->threads, "Thread counts to compare, e.g. 1,2")
+  AddNumberList(cmd, "--threads", args->threads, "Thread counts to compare, e.g. 1,2", 1, 1024)
       ->capture_default_str();
-  cmd->add_option("--envs-per-thread", args->envs_per_thread, "Environments per thread");
-  cmd->add_option("--steps", args->steps, "Control steps per environment");
-  cmd->add_option("--repeats", args->repeats, "Repetitions (the median is reported)");
+  AddNumber(cmd, "--envs-per-thread", args->envs_per_thread, "Environments per thread", 1, 4096);
+  AddNumber(cmd, "--steps", args->steps, "Control steps per environment", 1, 100000000);
+  AddNumber(cmd, "--repeats", args->repeats, "Repetitions (the median is reported)", 1, 1000);
   cmd->add_option("--json", args->json, "Write results as JSON ('-' for stdout)");
   cmd->callback([args] { RunBenchEnv(*args); });
 }

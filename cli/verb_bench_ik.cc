@@ -174,8 +174,6 @@ std::string Summary(Stats& s) {
 }
 
 void RunBenchIk(const BenchArgs& a) {
-  if (a.samples < 1) throw sa::InputError("--samples must be >= 1");
-  if (a.walk_steps < 1) throw sa::InputError("--walk-steps must be >= 1");
   auto robot = Robot::Load(a.robot, sa::robots::ParseOverrides(a.lock, a.unlock));
   Json j = Json::MakeObject();
   j["robot"] = robot->name();
@@ -189,12 +187,13 @@ void RunBenchIk(const BenchArgs& a) {
   j["seed"] = static_cast<uint64_t>(a.seed);
   j["pos_tolerance_m"] = robot->ik_options().pos_tolerance_m;
   j["rot_tolerance_rad"] = robot->ik_options().rot_tolerance_rad;
-  std::cout << robot->name() << " (" << robot->dof() << " IK joints), " << a.samples
-            << " samples, seed " << a.seed << "\n";
+  std::ostream& human = sa::cli::HumanOut(a.json);
+  human << robot->name() << " (" << robot->dof() << " IK joints), " << a.samples
+        << " samples, seed " << a.seed << "\n";
   if (a.mode == "global" || a.mode == "both") {
     Stats s = BenchGlobal(robot, a);
     j["global"] = s.ToJson();
-    std::cout << "global:   " << Summary(s) << "\n";
+    human << "global:   " << Summary(s) << "\n";
   }
   if (a.mode == "tracking" || a.mode == "both") {
     Json extra = Json::MakeObject();
@@ -204,7 +203,7 @@ void RunBenchIk(const BenchArgs& a) {
     t["mean_step_rad"] = extra["mean_step_rad"];
     t["walk_steps"] = a.walk_steps;
     j["tracking"] = t;
-    std::cout << "tracking: " << Summary(s) << "\n";
+    human << "tracking: " << Summary(s) << "\n";
   }
   if (!a.json.empty()) sa::WriteJson(a.json, j);
 }
@@ -214,15 +213,17 @@ void SetupBenchIk(CLI::App& app) {
   auto* cmd = app.add_subcommand("ik", "IK solve rate and time: global and tracking modes");
   cmd->add_option("--robot", args->robot, "Robot config, e.g. configs/robots/fetch.yaml")
       ->required();
-  cmd->add_option("--samples", args->samples, "Targets per mode (default 1000)");
-  cmd->add_option("--seed", args->seed, "Random seed (default 1)");
+  sa::cli::AddNumber(cmd, "--samples", args->samples, "Targets per mode (default 1000)", 1,
+                     100000000);
+  sa::cli::AddNumber(cmd, "--seed", args->seed, "Random seed (default 1)", 0, UINT64_MAX);
   cmd->add_option("--json", args->json, "Write results as JSON to FILE ('-' for stdout)");
   cmd->add_option("--mode", args->mode, "global, tracking or both (default)")
       ->check(CLI::IsMember({"global", "tracking", "both"}));
   cmd->add_option("--lock", args->lock, "Comma-separated IK joints to hold at home");
   cmd->add_option("--unlock", args->unlock, "Comma-separated config joints to add to the IK");
-  cmd->add_option("--walk-steps", args->walk_steps,
-                  "Tracking: steps per random walk before a new random start (default 200)");
+  sa::cli::AddNumber(cmd, "--walk-steps", args->walk_steps,
+                     "Tracking: steps per random walk before a new random start (default 200)", 1,
+                     100000000);
   cmd->callback([args] { RunBenchIk(*args); });
 }
 

@@ -21,7 +21,7 @@ struct Opts {
   int obs = 10, act = 3, batch = 256, shards = 1, threads = 1, samples = 8192, epochs = 10;
   int repeats = 7;
   bool torch = true;  // run PyTorch's same update beside (when importable)
-  std::vector<double> hidden = {64, 64};
+  std::vector<int> hidden = {64, 64};
   std::string json;
 };
 
@@ -30,12 +30,10 @@ void Run(const Opts& o) {
   NetShape s;
   s.obs_dim = o.obs;
   s.act_dim = o.act;
-  s.hidden.clear();
-  for (double h : o.hidden) {
-    if (h < 1) throw sa::InputError("--hidden: sizes must be >= 1");
-    s.hidden.push_back(static_cast<int>(h));
-  }
-  if (o.batch < 2 || o.samples < o.batch) throw sa::InputError("need 2 <= --batch <= --samples");
+  s.hidden = o.hidden;
+  if (o.samples < o.batch)
+    throw sa::InputError("--batch " + std::to_string(o.batch) + ": must be at most --samples (" +
+                         std::to_string(o.samples) + ")");
   ParamLayout L(s);
   sa::Rng r(1);
   Eigen::VectorXd p(L.size), g(L.size);
@@ -101,15 +99,18 @@ void Run(const Opts& o) {
       }
     return f;
   }();
-  std::printf("learner: obs %d act %d hidden %s minibatch %d shards %d threads %d\n", o.obs, o.act,
-              sa::cli::NumberListText(o.hidden).c_str(), o.batch, o.shards, o.threads);
-  std::printf("  sample-epochs/s: median %.0f (min %.0f, max %.0f over %d runs of %d x %d), float32 "
-              "(ppo.learner_precision: float32)\n",
-              median, sorted.front(), sorted.back(), o.repeats, o.epochs, N);
-  std::printf("  ~%.1f GFLOP/s in the matrix products (%.0f flop per sample)\n",
-              median * flops_per_sample / 1e9, flops_per_sample);
-  std::printf("  float64 (the trainer's default): median %.0f (min %.0f, max %.0f)\n", median64,
-              sorted64.front(), sorted64.back());
+  std::FILE* human = sa::cli::HumanFile(o.json);
+  std::fprintf(human, "learner: obs %d act %d hidden %s minibatch %d shards %d threads %d\n", o.obs,
+               o.act, sa::cli::NumberListText(o.hidden).c_str(), o.batch, o.shards, o.threads);
+  std::fprintf(
+      human,
+      "  sample-epochs/s: median %.0f (min %.0f, max %.0f over %d runs of %d x %d), float32 "
+      "(ppo.learner_precision: float32)\n",
+      median, sorted.front(), sorted.back(), o.repeats, o.epochs, N);
+  std::fprintf(human, "  ~%.1f GFLOP/s in the matrix products (%.0f flop per sample)\n",
+               median * flops_per_sample / 1e9, flops_per_sample);
+  std::fprintf(human, "  float64 (the trainer's default): median %.0f (min %.0f, max %.0f)\n",
+               median64, sorted64.front(), sorted64.back());
   // PyTorch's same update side by side (scripts/learner_reference.py), only when Debian's
   // python3-torch is importable: the ratio is measured in one run, on one machine state.
   double torch_rate = -1;
@@ -130,11 +131,13 @@ void Run(const Opts& o) {
     torch_status = "not run (--no-torch)";
   }
   if (torch_rate > 0)
-    std::printf("  PyTorch's same update (float32 as SB3, 1 thread): %.0f sample-epochs/s; this learner is "
-                "%.1fx faster (side by side; float64 %.1fx)\n", torch_rate, median / torch_rate,
-                median64 / torch_rate);
+    std::fprintf(
+        human,
+        "  PyTorch's same update (float32 as SB3, 1 thread): %.0f sample-epochs/s; this learner is "
+        "%.1fx faster (side by side; float64 %.1fx)\n",
+        torch_rate, median / torch_rate, median64 / torch_rate);
   else
-    std::printf("  PyTorch side by side: %s\n", torch_status.c_str());
+    std::fprintf(human, "  PyTorch side by side: %s\n", torch_status.c_str());
   if (!o.json.empty()) {
     sa::Json j = sa::Json::MakeObject();
     j["obs_dim"] = o.obs;
@@ -160,16 +163,18 @@ void Run(const Opts& o) {
 void SetupBenchLearner(CLI::App& app) {
   auto opts = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("learner", "PPO learner throughput (sample-epochs/s)");
-  cmd->add_option("--obs", opts->obs, "observation size")->capture_default_str();
-  cmd->add_option("--act", opts->act, "action size")->capture_default_str();
-  sa::cli::AddNumberList(cmd, "--hidden", opts->hidden, "hidden sizes, e.g. 64,64")
+  using sa::cli::AddNumber;
+  AddNumber(cmd, "--obs", opts->obs, "observation size", 1, 4096)->capture_default_str();
+  AddNumber(cmd, "--act", opts->act, "action size", 1, 4096)->capture_default_str();
+  sa::cli::AddNumberList(cmd, "--hidden", opts->hidden, "hidden sizes, e.g. 64,64", 1, 4096)
       ->capture_default_str();
-  cmd->add_option("--batch", opts->batch, "minibatch size")->capture_default_str();
-  cmd->add_option("--shards", opts->shards, "gradient shards")->capture_default_str();
-  cmd->add_option("--threads", opts->threads, "OpenMP threads over shards")->capture_default_str();
-  cmd->add_option("--samples", opts->samples, "rollout size")->capture_default_str();
-  cmd->add_option("--epochs", opts->epochs, "epochs per update")->capture_default_str();
-  cmd->add_option("--repeats", opts->repeats, "timed updates (median reported)")
+  AddNumber(cmd, "--batch", opts->batch, "minibatch size", 2, 1 << 24)->capture_default_str();
+  AddNumber(cmd, "--shards", opts->shards, "gradient shards", 1, 1024)->capture_default_str();
+  AddNumber(cmd, "--threads", opts->threads, "OpenMP threads over shards", 1, 1024)
+      ->capture_default_str();
+  AddNumber(cmd, "--samples", opts->samples, "rollout size", 2, 1 << 24)->capture_default_str();
+  AddNumber(cmd, "--epochs", opts->epochs, "epochs per update", 1, 10000)->capture_default_str();
+  AddNumber(cmd, "--repeats", opts->repeats, "timed updates (median reported)", 1, 1000)
       ->capture_default_str();
   cmd->add_flag("!--no-torch", opts->torch, "do not run PyTorch's same update side by side");
   cmd->add_option("--json", opts->json, "write results as JSON to FILE ('-' for stdout)");

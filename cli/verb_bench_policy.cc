@@ -148,36 +148,44 @@ void RunBench(const BenchArgs& a) {
                           policies::internal::PeakMultiplyAddsPerNs(true)};
   const double bound_ns[2] = {macs / peak[0], macs / peak[1]};
 
-  std::printf("policy %s (%s, %s)\n", a.policy.c_str(), policy->skill().c_str(), shape.c_str());
-  std::printf("  (median of %d runs x %lld calls, the two precisions by turns; timer overhead "
-              "%.0f ns included)\n",
-              a.repeats, static_cast<long long>(a.calls), timer_ns);
+  std::FILE* human = sa::cli::HumanFile(a.json);
+  std::fprintf(human, "policy %s (%s, %s)\n", a.policy.c_str(), policy->skill().c_str(),
+               shape.c_str());
+  std::fprintf(human,
+               "  (median of %d runs x %lld calls, the two precisions by turns; timer overhead "
+               "%.0f ns included)\n",
+               a.repeats, static_cast<long long>(a.calls), timer_ns);
   for (int pi = 0; pi < 2; ++pi) {
     const PathTimes& pt = times[pi];
-    std::printf("  %s Act latency: median %.0f ns, p99 %.0f ns; back-to-back mean %.0f ns\n",
-                policies::PrecisionName(kPaths[pi]).c_str(), pt.median(), pt.p99(), pt.mean());
+    std::fprintf(human,
+                 "  %s Act latency: median %.0f ns, p99 %.0f ns; back-to-back mean %.0f ns\n",
+                 policies::PrecisionName(kPaths[pi]).c_str(), pt.median(), pt.p99(), pt.mean());
   }
-  std::printf("  float32 vs the reference set: max deviation %.2g (1 + |value|) (tolerance %.0e)%s\n",
-              policy->float32_max_deviation(), policies::kFloat32Tolerance,
-              policy->float32_problem().empty() ? "" : "; REFUSED for controllers:");
-  if (!policy->float32_problem().empty()) std::printf("    %s\n", policy->float32_problem().c_str());
+  std::fprintf(
+      human,
+      "  float32 vs the reference set: max deviation %.2g (1 + |value|) (tolerance %.0e)%s\n",
+      policy->float32_max_deviation(), policies::kFloat32Tolerance,
+      policy->float32_problem().empty() ? "" : "; REFUSED for controllers:");
+  if (!policy->float32_problem().empty())
+    std::fprintf(human, "    %s\n", policy->float32_problem().c_str());
   if (counting)
-    std::printf("  allocations: %lld (float64), %lld (float32) in %lld calls each\n",
-                static_cast<long long>(times[0].allocations),
-                static_cast<long long>(times[1].allocations),
-                static_cast<long long>(kAllocCalls));
+    std::fprintf(human, "  allocations: %lld (float64), %lld (float32) in %lld calls each\n",
+                 static_cast<long long>(times[0].allocations),
+                 static_cast<long long>(times[1].allocations), static_cast<long long>(kAllocCalls));
   else
-    std::printf("  allocations: not measured (run with LD_PRELOAD=<build>/tests/support/"
-                "libsa_alloc_counter_preload.so)\n");
-  std::printf("  arithmetic bound: %lld multiply-adds (+%lld tanh), %s kernel: float64 at %.1f per "
-              "ns (%d lanes) = %.0f ns, median %.1fx; float32 at %.1f per ns (%d lanes) = %.0f "
-              "ns, median %.1fx; weights %lld / %lld bytes\n",
-              static_cast<long long>(macs), static_cast<long long>(tanh_count),
-              policies::internal::KernelPath().c_str(), peak[0],
-              policies::internal::KernelLanes(false), bound_ns[0], times[0].median() / bound_ns[0],
-              peak[1], policies::internal::KernelLanes(true), bound_ns[1],
-              times[1].median() / bound_ns[1], static_cast<long long>(weight_bytes),
-              static_cast<long long>(weight_bytes_f32));
+    std::fprintf(human,
+                 "  allocations: not measured (run with LD_PRELOAD=<build>/tests/support/"
+                 "libsa_alloc_counter_preload.so)\n");
+  std::fprintf(
+      human,
+      "  arithmetic bound: %lld multiply-adds (+%lld tanh), %s kernel: float64 at %.1f per "
+      "ns (%d lanes) = %.0f ns, median %.1fx; float32 at %.1f per ns (%d lanes) = %.0f "
+      "ns, median %.1fx; weights %lld / %lld bytes\n",
+      static_cast<long long>(macs), static_cast<long long>(tanh_count),
+      policies::internal::KernelPath().c_str(), peak[0], policies::internal::KernelLanes(false),
+      bound_ns[0], times[0].median() / bound_ns[0], peak[1], policies::internal::KernelLanes(true),
+      bound_ns[1], times[1].median() / bound_ns[1], static_cast<long long>(weight_bytes),
+      static_cast<long long>(weight_bytes_f32));
   // PyTorch side by side, only when Debian's python3-torch is importable.
   double torch_median = -1, torch_p99 = -1;
   std::string torch_status = "python3-torch is not importable by /usr/bin/python3: not run";
@@ -193,12 +201,14 @@ void RunBench(const BenchArgs& a) {
     }
   }
   if (torch_median > 0)
-    std::printf("  PyTorch batch-1 forward (scripts/policy_reference.py: float64, 1 thread): median "
-                "%.0f ns, p99 %.0f ns; float64 Act is %.1fx faster, float32 Act %.1fx\n",
-                torch_median, torch_p99, torch_median / times[0].median(),
-                torch_median / times[1].median());
+    std::fprintf(
+        human,
+        "  PyTorch batch-1 forward (scripts/policy_reference.py: float64, 1 thread): median "
+        "%.0f ns, p99 %.0f ns; float64 Act is %.1fx faster, float32 Act %.1fx\n",
+        torch_median, torch_p99, torch_median / times[0].median(),
+        torch_median / times[1].median());
   else
-    std::printf("  PyTorch side by side: %s\n", torch_status.c_str());
+    std::fprintf(human, "  PyTorch side by side: %s\n", torch_status.c_str());
   if (!a.json.empty()) {
     auto path_json = [&](int pi, Json& j) {
       const PathTimes& pt = times[pi];
@@ -252,9 +262,9 @@ void SetupBenchPolicy(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "policy", "Latency of one Policy::Act call of a policy file, float64 and float32");
   cmd->add_option("--policy", args->policy, "Policy file (.h5)")->required();
-  cmd->add_option("--calls", args->calls, "Timed calls per run")->check(CLI::Range(100, 100000000));
-  cmd->add_option("--repeats", args->repeats, "Runs (the median over runs is reported)")
-      ->check(CLI::Range(1, 100));
+  sa::cli::AddNumber(cmd, "--calls", args->calls, "Timed calls per run", 100, 100000000);
+  sa::cli::AddNumber(cmd, "--repeats", args->repeats, "Runs (the median over runs is reported)", 1,
+                     100);
   cmd->add_option("--kernel", args->kernel, "Force a kernel path: avx512, avx2 or sse2");
   cmd->add_option("--json", args->json, "Write results as JSON to FILE ('-' for stdout)");
   cmd->callback([args] { RunBench(*args); });

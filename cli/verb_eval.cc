@@ -28,8 +28,6 @@ struct EvalArgs {
 };
 
 void RunEval(const EvalArgs& a) {
-  if (a.episodes < 1) throw InputError("--episodes: must be at least 1");
-  if (a.threads < 1) throw InputError("--threads: must be at least 1");
   const policies::Precision precision = ParsePrecisionFlag(a.precision);
   envs::EnvOverrides overrides;
   for (const std::string& kv : a.set) overrides.Set(kv, "--set");
@@ -45,13 +43,14 @@ void RunEval(const EvalArgs& a) {
                skills::Name(cfg.common.skill), ctrl->name().c_str(), a.episodes,
                static_cast<unsigned long long>(a.seed), a.threads);
   envs::EvalResult res = envs::Evaluate(cfg, *ctrl, opt);
-  PrintSummaryTable({res});
+  PrintSummaryTable({res}, HumanFile(a.json));
   if (!a.json.empty()) {
     Json j = envs::SummaryJson(res);
     if (!a.policy.empty() || !a.checkpoint.empty()) j["precision"] = policies::PrecisionName(precision);
     WriteJson(a.json, j);
   }
-  if (!a.report.empty()) WriteReport(a.report, a.env, cfg, *ctrl, res, a.threads);
+  if (!a.report.empty())
+    WriteReport(a.report, a.env, cfg, *ctrl, res, a.threads, HumanFile(a.json));
 }
 
 void SetupEval(CLI::App& app) {
@@ -66,11 +65,12 @@ void SetupEval(CLI::App& app) {
                   "Arithmetic of the policy's actions: float64 (default: the trainer's, bit for "
                   "bit) or float32 (the faster runtime path, within 1e-4 of float64; "
                   "docs/policy-format.md)");
-  cmd->add_option("--episodes", args->episodes, "Number of episodes");
-  cmd->add_option("--seed", args->seed, "Evaluation seed (episode k is drawn from (seed, k))");
-  cmd->add_option("--threads", args->threads, "Worker threads");
-  cmd->add_option("--error-deg", args->error_deg,
-                  "Fix the demonstration error angle (degrees) instead of drawing it");
+  AddNumber(cmd, "--episodes", args->episodes, "Number of episodes", 1, 100000000);
+  AddNumber(cmd, "--seed", args->seed, "Evaluation seed (episode k is drawn from (seed, k))", 0,
+            UINT64_MAX);
+  AddNumber(cmd, "--threads", args->threads, "Worker threads", 1, 1024);
+  AddNumber(cmd, "--error-deg", args->error_deg,
+            "Fix the demonstration error angle (degrees) instead of drawing it", 0.0, 180.0);
   cmd->add_option("--termination", args->termination,
                   "Terminal variant reusing the skill's policy (section 4.3): OP-PR, PR-OP, OR-RV, "
                   "RV-OR");

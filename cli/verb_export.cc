@@ -18,7 +18,7 @@ namespace {
 struct ExportArgs {
   std::string input;
   std::string out;
-  std::vector<double> random;  // OBS,HIDDEN...,ACT
+  std::vector<int> random;  // OBS,HIDDEN...,ACT
   uint64_t seed = 1;
   int reference_count = 16;
   std::string command;
@@ -32,14 +32,10 @@ void RunExport(const ExportArgs& a) {
   policies::PolicyData data;
   if (!a.random.empty()) {
     if (!a.input.empty()) throw InputError("export: give a run/checkpoint or --random, not both");
-    const std::vector<double>& dims = a.random;
+    const std::vector<int>& dims = a.random;
     if (dims.size() < 2) throw InputError("--random: need at least OBS,ACT (e.g. 10,64,64,3)");
-    for (double d : dims)
-      if (d < 1 || d > 4096 || d != static_cast<int>(d))
-        throw InputError("--random: sizes must be integers in [1, 4096]");
     std::vector<int> hidden(dims.begin() + 1, dims.end() - 1);
-    data = policies::RandomPolicyData(static_cast<int>(dims.front()), hidden,
-                                      static_cast<int>(dims.back()), a.seed);
+    data = policies::RandomPolicyData(dims.front(), hidden, dims.back(), a.seed);
   } else {
     if (a.input.empty()) throw InputError("export: give RUN_OR_CHECKPOINT (or --random DIMS)");
 #ifdef SA_EXPORT_HAVE_PPO
@@ -56,10 +52,11 @@ void RunExport(const ExportArgs& a) {
   std::string hidden;
   for (size_t i = 0; i + 1 < d.actor.layers.size(); ++i)
     hidden += (i ? "-" : "") + std::to_string(d.actor.layers[i].w.rows());
-  std::cout << "policy " << a.out << ": skill " << d.skill << ", obs " << d.obs_dim() << ", act "
-            << d.act_dim() << ", hidden " << (hidden.empty() ? "none" : hidden) << ", "
-            << d.train_steps << " steps, seed " << d.seed << ", reference set of "
-            << d.reference_count << " verified\n";
+  sa::cli::HumanOut(a.json) << "policy " << a.out << ": skill " << d.skill << ", obs "
+                            << d.obs_dim() << ", act " << d.act_dim() << ", hidden "
+                            << (hidden.empty() ? "none" : hidden) << ", " << d.train_steps
+                            << " steps, seed " << d.seed << ", reference set of "
+                            << d.reference_count << " verified\n";
   if (!a.json.empty()) {
     Json j = Json::MakeObject();
     j["policy"] = a.out;
@@ -85,10 +82,11 @@ void SetupExport(CLI::App& app) {
   cmd->add_option("-o,--out", args->out, "Policy file to write, e.g. policies/pr_pr.h5")->required();
   sa::cli::AddNumberList(
       cmd, "--random", args->random,
-      "Instead of a checkpoint: random weights of sizes OBS,HIDDEN...,ACT (e.g. 10,64,64,3)");
-  cmd->add_option("--seed", args->seed, "Seed of --random weights");
-  cmd->add_option("--reference-count", args->reference_count,
-                  "Rows of the embedded reference set")->check(CLI::Range(1, 10000));
+      "Instead of a checkpoint: random weights of sizes OBS,HIDDEN...,ACT (e.g. 10,64,64,3)", 1,
+      4096);
+  sa::cli::AddNumber(cmd, "--seed", args->seed, "Seed of --random weights", 0, UINT64_MAX);
+  sa::cli::AddNumber(cmd, "--reference-count", args->reference_count,
+                     "Rows of the embedded reference set", 1, 10000);
   cmd->add_option("--command", args->command, "The training command to record in the metadata");
   cmd->add_option("--json", args->json, "Write a summary as JSON to FILE ('-' for stdout)");
   cmd->callback([args] { RunExport(*args); });

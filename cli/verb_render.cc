@@ -85,15 +85,20 @@ void SetupRender(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Render a robot to a PNG (headless: xvfb-run -a)");
   cmd->add_option("--robot", a->robot, "Robot config, e.g. configs/robots/fetch.yaml")->required();
-  sa::cli::AddNumberList(cmd, "--q", a->q, "IK joint values q1,q2,... (default: home)");
+  using sa::cli::AddNumber;
+  sa::cli::AddNumberList(cmd, "--q", a->q, "IK joint values q1,q2,... in rad or m (default: home)",
+                         -100.0, 100.0);
   cmd->add_option("--out", a->out, "Output PNG file")->required();
-  cmd->add_option("--width", a->width, "Image width in pixels (default 640)");
-  cmd->add_option("--height", a->height, "Image height in pixels (default 480)");
-  cmd->add_option("--distance", a->distance, "Camera distance in m (default: frames the robot)");
-  cmd->add_option("--azimuth", a->azimuth, "Camera azimuth in degrees (default 150)");
-  cmd->add_option("--elevation", a->elevation, "Camera elevation in degrees (default -15)");
+  AddNumber(cmd, "--width", a->width, "Image width in pixels (default 640)", 16, 8192);
+  AddNumber(cmd, "--height", a->height, "Image height in pixels (default 480)", 16, 8192);
+  AddNumber(cmd, "--distance", a->distance, "Camera distance in m (default: frames the robot)", 0.0,
+            1000.0);
+  AddNumber(cmd, "--azimuth", a->azimuth, "Camera azimuth in degrees (default 150)", -360.0, 360.0);
+  AddNumber(cmd, "--elevation", a->elevation, "Camera elevation in degrees (default -15)", -90.0,
+            90.0);
   sa::cli::AddNumberList(cmd, "--lookat", a->lookat,
-                         "Camera target x,y,z (default: centre of the robot)");
+                         "Camera target x,y,z in m (default: centre of the robot)", -1000.0,
+                         1000.0);
   cmd->add_option("--lock", a->lock, "Comma-separated IK joints to hold at home");
   cmd->add_option("--unlock", a->unlock, "Comma-separated config joints to add to the IK");
   cmd->callback([a] { RunRender(*a); });

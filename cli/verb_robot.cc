@@ -22,6 +22,10 @@ using sa::robots::IkSolver;
 using sa::robots::Pose;
 using sa::robots::Robot;
 
+// Bounds of the numbers on the command line: joint values (rad or m) and base-frame positions.
+constexpr double kMaxJointValue = 100;
+constexpr double kMaxPositionM = 100;
+
 struct RobotArgs {
   std::string robot;
   std::string lock;
@@ -47,26 +51,28 @@ std::string Vec(const Eigen::VectorXd& v) {
   return ss.str();
 }
 
-void PrintPose(const char* label, const Pose& p) {
-  std::cout << std::fixed << std::setprecision(5) << label << " pos " << p.pos.x() << ","
-            << p.pos.y() << "," << p.pos.z() << "  quat(w,x,y,z) " << p.quat.w() << ","
-            << p.quat.x() << "," << p.quat.y() << "," << p.quat.z() << "\n"
-            << std::defaultfloat;
+void PrintPose(std::ostream& out, const char* label, const Pose& p) {
+  out << std::fixed << std::setprecision(5) << label << " pos " << p.pos.x() << "," << p.pos.y()
+      << "," << p.pos.z() << "  quat(w,x,y,z) " << p.quat.w() << "," << p.quat.x() << ","
+      << p.quat.y() << "," << p.quat.z() << "\n"
+      << std::defaultfloat;
 }
 
 void RunInfo(const RobotArgs& a) {
   auto robot = LoadRobot(a);
   Json info = sa::robots::RobotInfoJson(*robot);
-  std::cout << robot->name() << ": " << robot->dof() << " IK joints, MJCF " << robot->mjcf_path()
-            << "\n";
+  std::ostream& human = sa::cli::HumanOut(a.json);
+  human << robot->name() << ": " << robot->dof() << " IK joints, MJCF " << robot->mjcf_path()
+        << "\n";
   for (const auto& j : robot->joints())
-    std::cout << "  " << std::left << std::setw(22) << j.name << std::setw(11)
-              << sa::robots::JointKindName(j.kind) << " [" << j.lower << ", " << j.upper
-              << "]  vmax " << j.max_velocity << "  home " << j.home << "\n";
+    human << "  " << std::left << std::setw(22) << j.name << std::setw(11)
+          << sa::robots::JointKindName(j.kind) << " [" << j.lower << ", " << j.upper << "]  vmax "
+          << j.max_velocity << "  home " << j.home << "\n";
   for (const auto& j : robot->locked_joints())
-    std::cout << "  (locked) " << j.name << " at " << j.home << "\n";
+    human << "  (locked) " << j.name << " at " << j.home << "\n";
   auto d = robot->MakeData();
-  PrintPose("tool at home (base frame):", robot->WorldToBase(robot->ToolPose(robot->home(), d.get())));
+  PrintPose(human, "tool at home (base frame):",
+            robot->WorldToBase(robot->ToolPose(robot->home(), d.get())));
   if (!a.json.empty()) sa::WriteJson(a.json, info);
 }
 
@@ -77,7 +83,7 @@ void RunFk(const RobotArgs& a, const std::vector<double>& q_list) {
   auto d = robot->MakeData();
   const Pose tool_world = robot->ToolPose(q, d.get());
   const Pose tool_base = robot->WorldToBase(tool_world);
-  PrintPose("tool (base frame):", tool_base);
+  PrintPose(sa::cli::HumanOut(a.json), "tool (base frame):", tool_base);
   Json j = Json::MakeObject();
   j["robot"] = robot->name();
   j["q"] = std::vector<double>(q.data(), q.data() + q.size());
@@ -122,9 +128,10 @@ void RunIk(const RobotArgs& a, const IkArgs& k) {
     solver.Track(robot->BaseToWorld(target_base), seed, k.dt_s, &r);
   else
     solver.Solve(robot->BaseToWorld(target_base), seed, &r);
-  std::cout << "status " << sa::robots::IkStatusName(r.status) << "  q " << Vec(r.q)
-            << "\n  pos_err_m " << r.pos_err_m << "  rot_err_rad " << r.rot_err_rad
-            << "  iterations " << r.iterations << "  attempts " << r.attempts << "\n";
+  sa::cli::HumanOut(a.json) << "status " << sa::robots::IkStatusName(r.status) << "  q " << Vec(r.q)
+                            << "\n  pos_err_m " << r.pos_err_m << "  rot_err_rad " << r.rot_err_rad
+                            << "  iterations " << r.iterations << "  attempts " << r.attempts
+                            << "\n";
   Json j = Json::MakeObject();
   j["robot"] = robot->name();
   j["status"] = sa::robots::IkStatusName(r.status);
@@ -154,7 +161,8 @@ void SetupRobot(CLI::App& app) {
   auto fk_q = std::make_shared<std::vector<double>>();
   auto* fk = robot->add_subcommand("fk", "Tool site pose (base frame) for joint values");
   AddRobotOptions(fk, fk_args.get());
-  sa::cli::AddNumberList(fk, "--q", *fk_q, "IK joint values q1,q2,... (default: home)");
+  sa::cli::AddNumberList(fk, "--q", *fk_q, "IK joint values q1,q2,... in rad or m (default: home)",
+                         -kMaxJointValue, kMaxJointValue);
   fk->callback([fk_args, fk_q] { RunFk(*fk_args, *fk_q); });
 
   auto ik_args = std::make_shared<RobotArgs>();
@@ -162,13 +170,18 @@ void SetupRobot(CLI::App& app) {
   auto* ik = robot->add_subcommand("ik", "Joint values for a tool pose (base frame); exit 1 if "
                                          "the IK does not converge");
   AddRobotOptions(ik, ik_args.get());
-  sa::cli::AddNumberList(ik, "--pos", ik_k->pos, "Target position x,y,z (m)")->required();
-  sa::cli::AddNumberList(ik, "--quat", ik_k->quat, "Target orientation w,x,y,z")->required();
-  sa::cli::AddNumberList(ik, "--seed-q", ik_k->seed, "Start configuration (default: home)");
+  sa::cli::AddNumberList(ik, "--pos", ik_k->pos, "Target position x,y,z (m)", -kMaxPositionM,
+                         kMaxPositionM)
+      ->required();
+  sa::cli::AddNumberList(ik, "--quat", ik_k->quat, "Target orientation w,x,y,z (unit)", -1.0, 1.0)
+      ->required();
+  sa::cli::AddNumberList(ik, "--seed-q", ik_k->seed, "Start configuration (default: home)",
+                         -kMaxJointValue, kMaxJointValue);
   ik->add_option("--mode", ik_k->mode, "global (restarts) or track (one attempt from the seed)")
       ->check(CLI::IsMember({"global", "track"}));
-  ik->add_option("--dt", ik_k->dt_s,
-                 "track: time step (s); each joint stays within max_velocity * dt of the seed");
+  sa::cli::AddNumber(ik, "--dt", ik_k->dt_s,
+                     "track: time step (s); each joint stays within max_velocity * dt of the seed",
+                     0.0, 10.0);
   ik->callback([ik_args, ik_k] { RunIk(*ik_args, *ik_k); });
 }
 

@@ -11,8 +11,8 @@
 
 #include "cli/eval_common.h"
 #include "cli/run_common.h"
-#include "cli/video_common.h"
 #include "cli/verb.h"
+#include "cli/video_common.h"
 #include "common/config.h"
 #include "common/json.h"
 #include "envs/baselines.h"
@@ -34,7 +34,7 @@ struct RunArgs {
   std::string policies_dir, envs_dir;
   int trials = 1;
   int first_trial = 0;
-  int64_t seed = 1;
+  uint64_t seed = 1;
   int threads = 1;
   double error_scale = 1.0;
   double error_deg = -1;
@@ -93,39 +93,35 @@ std::string Num(double v, const char* fmt = "%.3f") {
   return buf;
 }
 
-void PrintTable(const executor::RunResult& r) {
+void PrintTable(const executor::RunResult& r, std::FILE* out) {
   const executor::RunSummary sum = executor::Summarise(r);
-  std::printf("%s on %s, %s agents: success %.3f over %zu trials (seed %llu)\n",
-              r.task_model.c_str(), r.robot.c_str(), r.agents.c_str(), sum.success_rate,
-              r.trials.size(), static_cast<unsigned long long>(r.options.seed));
-  std::printf("%-4s %-8s %-14s %7s %9s %8s %8s %8s  %s\n", "task", "skill", "written", "success",
-              "mean|f|N", "peak N", "rmse N", "dir deg", "failures");
+  std::fprintf(out, "%s on %s, %s agents: success %.3f over %zu trials (seed %llu)\n",
+               r.task_model.c_str(), r.robot.c_str(), r.agents.c_str(), sum.success_rate,
+               r.trials.size(), static_cast<unsigned long long>(r.options.seed));
+  std::fprintf(out, "%-4s %-8s %-14s %7s %9s %8s %8s %8s  %s\n", "task", "skill", "written",
+               "success", "mean|f|N", "peak N", "rmse N", "dir deg", "failures");
   for (const executor::TaskSummary& t : executor::SummariseTasks(r)) {
     std::string fails;
     for (const auto& [k, v] : t.failures)
       fails += (fails.empty() ? "" : "; ") + k + " x" + std::to_string(v);
-    std::printf("%-4d %-8s %-14s %7.3f %9s %8s %8s %8s  %s\n", t.index, t.skill.c_str(),
-                t.written.c_str(), t.success_rate(), Num(t.mean_abs_force_n).c_str(),
-                Num(t.max_peak_force_n, "%.1f").c_str(), Num(t.force_rmse_n).c_str(),
-                Num(t.final_dir_error_deg, "%.2f").c_str(), fails.c_str());
+    std::fprintf(out, "%-4d %-8s %-14s %7.3f %9s %8s %8s %8s  %s\n", t.index, t.skill.c_str(),
+                 t.written.c_str(), t.success_rate(), Num(t.mean_abs_force_n).c_str(),
+                 Num(t.max_peak_force_n, "%.1f").c_str(), Num(t.force_rmse_n).c_str(),
+                 Num(t.final_dir_error_deg, "%.2f").c_str(), fails.c_str());
   }
-  std::printf("IK: %d tracking solves, %d global re-solves, %d unreachable; simulated %.1f s at "
-              "%.1fx real time per trial (one thread); wall %.1f s\n",
-              sum.ik_tracking_solves, sum.ik_global_resolves, sum.ik_unreachable, sum.sim_time_s,
-              sum.real_time_factor(), r.wall_time_s);
+  std::fprintf(out,
+               "IK: %d tracking solves, %d global re-solves, %d unreachable; simulated %.1f s at "
+               "%.1fx real time per trial (one thread); wall %.1f s\n",
+               sum.ik_tracking_solves, sum.ik_global_resolves, sum.ik_unreachable, sum.sim_time_s,
+               sum.real_time_factor(), r.wall_time_s);
 }
 
 void Run(const RunArgs& a_in) {
   RunArgs a = a_in;
-  if (a.trials < 1) throw InputError("--trials: must be at least 1");
-  if (a.first_trial < 0) throw InputError("--first-trial: must be at least 0");
-  if (a.threads < 1) throw InputError("--threads: must be at least 1");
   if (a.agents != "policy" && a.agents != "classical" && a.agents != "open-loop")
     throw InputError("--agents: '" + a.agents + "' (choose policy, classical or open-loop)");
   if (ParsePrecisionFlag(a.precision) != policies::Precision::kFloat64 && a.agents != "policy")
     throw InputError("--precision " + a.precision + ": only --agents policy has a float32 path");
-  if (!(a.error_scale >= 0) || !std::isfinite(a.error_scale))
-    throw InputError("--error-scale: must be a finite number >= 0");
   if (!a.video.empty() && !VideoSupported())
     throw InputError("--video: skillagent was built without rendering (configure with "
                      "libglfw3-dev and liblodepng-dev installed: scripts/setup.sh)");
@@ -154,7 +150,7 @@ void Run(const RunArgs& a_in) {
   opt.check_plan = true;
   opt.trials = a.trials;
   opt.first_trial = a.first_trial;
-  opt.seed = static_cast<uint64_t>(a.seed);
+  opt.seed = a.seed;
   opt.threads = a.threads;
   opt.error_scale = a.error_scale;
   opt.fixed_error_deg = a.error_deg;
@@ -173,11 +169,11 @@ void Run(const RunArgs& a_in) {
     opt.on_physics_step = video->Hook();
   }
   const std::string precision = a.agents == "policy" ? " (" + a.precision + ")" : "";
-  std::fprintf(stderr, "run: %s on %s, %s agents%s, %d trials, seed %lld, %d threads\n",
-               a.task.c_str(), robot->name().c_str(), a.agents.c_str(), precision.c_str(),
-               a.trials, static_cast<long long>(a.seed), a.threads);
+  std::fprintf(stderr, "run: %s on %s, %s agents%s, %d trials, seed %llu, %d threads\n",
+               a.task.c_str(), robot->name().c_str(), a.agents.c_str(), precision.c_str(), a.trials,
+               static_cast<unsigned long long>(a.seed), a.threads);
   const executor::RunResult res = executor::RunTasks(world, model, agents, opt);
-  PrintTable(res);
+  PrintTable(res, HumanFile(a.json));
   if (!a.json.empty()) {
     Json j = executor::RunJson(res);
     if (a.agents == "policy") j["precision"] = a.precision;
@@ -212,15 +208,19 @@ void SetupRun(CLI::App& app) {
   cmd->add_option("--envs", args->envs_dir,
                   "Folder of the skills' env configs (default: configs/envs): physics ranges, "
                   "thresholds, baselines' gains");
-  cmd->add_option("--trials", args->trials, "Randomised trials (trial k from (seed, k))");
-  cmd->add_option("--first-trial", args->first_trial,
-                  "Run trials K .. K+N-1 (reproduce trial K of a larger run; the report and "
-                  "video show trial K)");
-  cmd->add_option("--seed", args->seed, "Seed of the trials");
-  cmd->add_option("--threads", args->threads, "Worker threads (one trial per thread at a time)");
-  cmd->add_option("--error-scale", args->error_scale,
-                  "Demonstration error range as a multiple of each skill's trained range");
-  cmd->add_option("--error-deg", args->error_deg, "Fix every skill's demonstration error (deg)");
+  AddNumber(cmd, "--trials", args->trials, "Randomised trials (trial k from (seed, k))", 1,
+            1000000);
+  AddNumber(cmd, "--first-trial", args->first_trial,
+            "Run trials K .. K+N-1 (reproduce trial K of a larger run; the report and video show "
+            "trial K)",
+            0, 1000000000);
+  AddNumber(cmd, "--seed", args->seed, "Seed of the trials", 0, UINT64_MAX);
+  AddNumber(cmd, "--threads", args->threads, "Worker threads (one trial per thread at a time)", 1,
+            1024);
+  AddNumber(cmd, "--error-scale", args->error_scale,
+            "Demonstration error range as a multiple of each skill's trained range", 0.0, 100.0);
+  AddNumber(cmd, "--error-deg", args->error_deg, "Fix every skill's demonstration error (deg)", 0.0,
+            180.0);
   cmd->add_flag("--nominal", args->nominal,
                 "No randomisation: the demonstration exact, the scene where it should be");
   cmd->add_option("--json", args->json, "Write the results as JSON to FILE ('-' for stdout)");

@@ -104,53 +104,53 @@ sa::Json SkillJson(const Skill& s) {
   return j;
 }
 
-void PrintTable() {
-  std::printf("%-9s %-36s %-11s %-8s %-8s %-8s %-20s %s\n", "SKILL", "ALIASES", "PRE>POST", "S",
-              "T", "U", "NEEDS", "POLICY");
+void PrintTable(std::FILE* out) {
+  std::fprintf(out, "%-9s %-36s %-11s %-8s %-8s %-8s %-20s %s\n", "SKILL", "ALIASES", "PRE>POST",
+               "S", "T", "U", "NEEDS", "POLICY");
   for (const Skill& s : Skills()) {
     std::string rules[kNumAxes];
     for (int a = 0; a < kNumAxes; ++a) {
       rules[a] = std::string(RuleName(s.rules[a]->id)) + " " + TransitionText(s.transitions[a]);
     }
     std::string states = std::string(s.pre->name) + ">" + std::string(s.post->name);
-    std::printf("%-9s %-36s %-11s %-8s %-8s %-8s %-20s %s\n", s.name.c_str(),
-                JoinAliases(s).c_str(), states.c_str(), rules[0].c_str(), rules[1].c_str(),
-                rules[2].c_str(), Needs(s).c_str(),
-                s.policy_skill.empty() ? "-" : s.policy_skill.c_str());
+    std::fprintf(out, "%-9s %-36s %-11s %-8s %-8s %-8s %-20s %s\n", s.name.c_str(),
+                 JoinAliases(s).c_str(), states.c_str(), rules[0].c_str(), rules[1].c_str(),
+                 rules[2].c_str(), Needs(s).c_str(),
+                 s.policy_skill.empty() ? "-" : s.policy_skill.c_str());
   }
-  std::printf("%zu skills. `skillagent skills show NAME` prints one skill's derivation.\n",
-              Skills().size());
+  std::fprintf(out, "%zu skills. `skillagent skills show NAME` prints one skill's derivation.\n",
+               Skills().size());
 }
 
-void PrintSkill(const Skill& s) {
-  std::cout << s.name;
-  if (!s.aliases.empty()) std::cout << " (" << JoinAliases(s) << ")";
-  std::cout << "\n  " << (s.motion() == Motion::kTranslation ? "translational" : "rotational")
-            << ", " << (s.kind == SkillKind::kInterstate ? "interstate" : "intrastate")
-            << "; paper section " << s.section
-            << (s.in_current_library ? "; in the current library (section 4.1)" : "") << "\n";
-  std::cout << "  pre   " << Counts(*s.pre) << "\n  post  " << Counts(*s.post) << "\n\n";
-  std::cout << "Derivation (d-state transition per direction -> rule, section 3.3):\n";
+void PrintSkill(const Skill& s, std::ostream& out) {
+  out << s.name;
+  if (!s.aliases.empty()) out << " (" << JoinAliases(s) << ")";
+  out << "\n  " << (s.motion() == Motion::kTranslation ? "translational" : "rotational") << ", "
+      << (s.kind == SkillKind::kInterstate ? "interstate" : "intrastate") << "; paper section "
+      << s.section << (s.in_current_library ? "; in the current library (section 4.1)" : "")
+      << "\n";
+  out << "  pre   " << Counts(*s.pre) << "\n  post  " << Counts(*s.post) << "\n\n";
+  out << "Derivation (d-state transition per direction -> rule, section 3.3):\n";
   for (int a = 0; a < kNumAxes; ++a) {
     const Rule& r = *s.rules[a];
-    std::cout << "  " << kAxes[a] << ": " << TransitionText(s.transitions[a]) << "  "
-              << RuleName(r.id) << " (" << r.title << ")\n"
-              << FormatRule(r, static_cast<Axis>(a), "        ");
+    out << "  " << kAxes[a] << ": " << TransitionText(s.transitions[a]) << "  " << RuleName(r.id)
+        << " (" << r.title << ")\n"
+        << FormatRule(r, static_cast<Axis>(a), "        ");
   }
-  std::cout << "\nPenalties combine with OR, rewards with AND (section 3.4):\n";
-  std::cout << "  Reward " << s.name << "\n" << FormatProgram(Compile(s), "    ");
-  std::cout << "\n  needs: " << Needs(s);
+  out << "\nPenalties combine with OR, rewards with AND (section 3.4):\n";
+  out << "  Reward " << s.name << "\n" << FormatProgram(Compile(s), "    ");
+  out << "\n  needs: " << Needs(s);
   if (!s.policy_skill.empty() && s.policy_skill != s.name) {
-    std::cout << "; reuses the policy of " << s.policy_skill << " with its own termination";
+    out << "; reuses the policy of " << s.policy_skill << " with its own termination";
   }
-  std::cout << "\n";
+  out << "\n";
 }
 
-void PrintRules() {
+void PrintRules(std::ostream& out) {
   for (const Rule& r : Rules()) {
-    std::cout << RuleName(r.id) << ": " << r.title << " (" << TransitionText(r.transition)
-              << (r.along_motion ? ", along the motion S" : ", orthogonal to the motion") << ")\n"
-              << FormatRule(r, r.along_motion ? Axis::kS : Axis::kT, "    ");
+    out << RuleName(r.id) << ": " << r.title << " (" << TransitionText(r.transition)
+        << (r.along_motion ? ", along the motion S" : ", orthogonal to the motion") << ")\n"
+        << FormatRule(r, r.along_motion ? Axis::kS : Axis::kT, "    ");
   }
 }
 
@@ -167,6 +167,10 @@ sa::Json RulesJson() {
   }
   return a;
 }
+
+// Bounds of `skills eval`'s numbers: forces (N) and positions along S, T, U (m or rad).
+constexpr double kMaxForceN = 1e4;
+constexpr double kMaxCoordinate = 100;
 
 // Options of `skills eval`: one measurement and the thresholds.
 struct EvalArgs {
@@ -207,9 +211,8 @@ void RunEval(const EvalArgs& a) {
     j["penalties_fired"] = fired;
     j["reason"] = std::string(e.Reason());
     sa::WriteJson(a.json, j);
-    if (a.json == "-") return;
   }
-  std::cout << p.skill.data() << ": " << e.Reason() << "\n";
+  sa::cli::HumanOut(a.json) << p.skill.data() << ": " << e.Reason() << "\n";
 }
 
 void AddEval(CLI::App* cmd) {
@@ -217,16 +220,21 @@ void AddEval(CLI::App* cmd) {
       cmd->add_subcommand("eval", "Evaluate a skill's penalties and reward on one measurement");
   auto a = std::make_shared<EvalArgs>();
   ev->add_option("skill", a->skill, "Skill name or alias")->required();
-  sa::cli::AddNumberList(ev, "--f-minus", a->f_minus, "F-s,F-t,F-u in N");
-  sa::cli::AddNumberList(ev, "--f-plus", a->f_plus, "F+s,F+t,F+u in N");
-  sa::cli::AddNumberList(ev, "--pos", a->position, "S,T,U");
-  sa::cli::AddNumberList(ev, "--goal", a->goal, "goal-s,goal-t,goal-u");
-  sa::cli::AddNumberList(ev, "--feature", a->feature, "feature-s,feature-t,feature-u");
+  using sa::cli::AddNumber;
+  using sa::cli::AddNumberList;
+  AddNumberList(ev, "--f-minus", a->f_minus, "F-s,F-t,F-u in N", -kMaxForceN, kMaxForceN);
+  AddNumberList(ev, "--f-plus", a->f_plus, "F+s,F+t,F+u in N", -kMaxForceN, kMaxForceN);
+  AddNumberList(ev, "--pos", a->position, "S,T,U (m or rad)", -kMaxCoordinate, kMaxCoordinate);
+  AddNumberList(ev, "--goal", a->goal, "goal-s,goal-t,goal-u", -kMaxCoordinate, kMaxCoordinate);
+  AddNumberList(ev, "--feature", a->feature, "feature-s,feature-t,feature-u", -kMaxCoordinate,
+                kMaxCoordinate);
   ev->add_flag("--after-transition", a->after_transition, "Set the AfterTransition flag");
-  ev->add_option("--delta-zero", a->th.delta_zero_n, "delta-zero, N");
-  ev->add_option("--delta-collision", a->th.delta_collision_n, "delta-collision, N");
-  ev->add_option("--delta-gap", a->th.delta_gap, "delta-gap");
-  sa::cli::AddNumberList(ev, "--goal-tol", a->goal_tolerance, "goal tolerance s,t,u");
+  AddNumber(ev, "--delta-zero", a->th.delta_zero_n, "delta-zero, N", 0.0, kMaxForceN);
+  AddNumber(ev, "--delta-collision", a->th.delta_collision_n, "delta-collision, N", 0.0,
+            kMaxForceN);
+  AddNumber(ev, "--delta-gap", a->th.delta_gap, "delta-gap (m or rad)", 0.0, kMaxCoordinate);
+  AddNumberList(ev, "--goal-tol", a->goal_tolerance, "goal tolerance s,t,u (m or rad)", 0.0,
+                kMaxCoordinate);
   ev->add_option("--json", a->json, "Write the evaluation as JSON to FILE (- for stdout)");
   ev->callback([a] { RunEval(*a); });
 }
@@ -245,22 +253,16 @@ void SetupSkills(CLI::App& app) {
   show->add_option("--json", *show_json, "Write the skill as JSON to FILE (- for stdout)");
   show->callback([name, show_json] {
     const Skill& s = FindSkill(*name);  // sa::InputError (exit 2) for an unknown name
-    if (!show_json->empty()) {
-      sa::WriteJson(*show_json, SkillJson(s));
-      if (*show_json == "-") return;
-    }
-    PrintSkill(s);
+    if (!show_json->empty()) sa::WriteJson(*show_json, SkillJson(s));
+    PrintSkill(s, sa::cli::HumanOut(*show_json));
   });
 
   auto* rules = cmd->add_subcommand("rules", "Print the design-principle rules A1-A3, B1-B9");
   auto rules_json = std::make_shared<std::string>();
   rules->add_option("--json", *rules_json, "Write the rules as JSON to FILE (- for stdout)");
   rules->callback([rules_json] {
-    if (!rules_json->empty()) {
-      sa::WriteJson(*rules_json, RulesJson());
-      if (*rules_json == "-") return;
-    }
-    PrintRules();
+    if (!rules_json->empty()) sa::WriteJson(*rules_json, RulesJson());
+    PrintRules(sa::cli::HumanOut(*rules_json));
   });
 
   AddEval(cmd);
@@ -270,9 +272,8 @@ void SetupSkills(CLI::App& app) {
       sa::Json all = sa::Json::MakeArray();
       for (const Skill& s : Skills()) all.Push(SkillJson(s));
       sa::WriteJson(*json, all);
-      if (*json == "-") return;
     }
-    PrintTable();
+    PrintTable(sa::cli::HumanFile(*json));
   });
 }
 

@@ -229,10 +229,9 @@ struct Args {
   std::string sweep, out, json;
   int threads = 2;
   ppo::SweepOverrides overrides;
-  std::vector<double> seeds;
 };
 
-void PrintColumns(const std::vector<std::vector<std::string>>& rows) {
+void PrintColumns(const std::vector<std::vector<std::string>>& rows, std::FILE* out) {
   std::vector<size_t> w;
   for (const auto& r : rows)
     for (size_t i = 0; i < r.size(); ++i) {
@@ -243,7 +242,7 @@ void PrintColumns(const std::vector<std::vector<std::string>>& rows) {
     std::string line;
     for (size_t i = 0; i < r.size(); ++i)
       line += r[i] + (i + 1 < r.size() ? std::string(w[i] - r[i].size() + 2, ' ') : "");
-    std::printf("%s\n", line.c_str());
+    std::fprintf(out, "%s\n", line.c_str());
   }
 }
 
@@ -307,9 +306,10 @@ bool WriteTables(const Sweep& s, const std::vector<Result>& res, const Args& a) 
   }
   WriteFileAtomic((fs::path(a.out) / "table.tsv").string(), Tsv(table));
   WriteFileAtomic((fs::path(a.out) / "times.tsv").string(), Tsv(times));
-  PrintColumns(table);
-  std::printf("\n");
-  PrintColumns(times);
+  std::FILE* human = HumanFile(a.json);
+  PrintColumns(table, human);
+  std::fprintf(human, "\n");
+  PrintColumns(times, human);
   if (!a.json.empty()) {
     Json rows = Json::MakeArray();
     for (size_t i = 1; i < table.size(); ++i) {
@@ -324,14 +324,9 @@ bool WriteTables(const Sweep& s, const std::vector<Result>& res, const Args& a) 
 }
 
 void RunSweep(const Args& a) {
-  if (a.threads < 1) throw InputError("--threads must be >= 1");
   ppo::Dist& dist = ppo::World();
   Args args = a;
   if (args.out.empty()) args.out = "runs/" + fs::path(a.sweep).stem().string();
-  for (double v : a.seeds) {
-    if (v < 0 || v != std::floor(v)) throw InputError("--seeds: '" + Fixed(v, 3) + "' is not a seed");
-    args.overrides.seeds.push_back(static_cast<uint64_t>(v));
-  }
   const Sweep s = ppo::ReadSweep(a.sweep, args.out, args.overrides);
   const int nb = int(s.baselines.size());
   const int n = nb + int(s.jobs.size());
@@ -398,11 +393,14 @@ void SetupSweep(CLI::App& app) {
   cmd->add_option("sweep", a->sweep, "sweep file, e.g. configs/sweeps/quality_bar.yaml")
       ->required();
   cmd->add_option("--out", a->out, "folder of the run folders and tables (default runs/<name>)");
-  cmd->add_option("--threads", a->threads, "threads per job (per rank)")->capture_default_str();
-  cmd->add_option("--total-steps", a->overrides.total_steps,
-                  "environment steps of every job (replaces the configs')");
-  AddNumberList(cmd, "--seeds", a->seeds, "seeds, e.g. 1,2 (replaces the file's)");
-  cmd->add_option("--episodes", a->overrides.episodes, "evaluation episodes (replaces the file's)");
+  AddNumber(cmd, "--threads", a->threads, "threads per job (per rank)", 1, 1024)
+      ->capture_default_str();
+  AddNumber(cmd, "--total-steps", a->overrides.total_steps,
+            "environment steps of every job (replaces the configs')", 1, INT64_MAX);
+  AddNumberList(cmd, "--seeds", a->overrides.seeds, "seeds, e.g. 1,2 (replaces the file's)", 0,
+                UINT64_MAX);
+  AddNumber(cmd, "--episodes", a->overrides.episodes, "evaluation episodes (replaces the file's)",
+            1, 100000000);
   cmd->add_option("--json", a->json, "write the table as JSON to FILE ('-' for stdout)");
   cmd->callback([a] {
     ppo::Dist& dist = ppo::World();

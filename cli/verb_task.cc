@@ -23,16 +23,17 @@ void RunCheck(const TaskArgs& a) {
   const sa::executor::TaskModel m = sa::executor::LoadTaskModel(a.task);
   if (!std::filesystem::exists(m.scene))
     throw sa::InputError(m.scene_where + ": key 'scene': scene file not found: " + m.scene);
-  std::cout << m.name << ": " << m.tasks.size() << " tasks, scene " << m.scene << "\n";
+  std::ostream& human = sa::cli::HumanOut(a.json);
+  human << m.name << ": " << m.tasks.size() << " tasks, scene " << m.scene << "\n";
   for (const auto& t : m.tasks) {
-    std::cout << "  " << std::setw(2) << t.index << "  " << std::left << std::setw(8) << t.skill
-              << std::right;
-    if (t.written != t.skill) std::cout << " (" << t.written << ")";
-    std::cout << "  " << t.where;
-    if (!t.object.empty()) std::cout << "  object=" << t.object;
+    human << "  " << std::setw(2) << t.index << "  " << std::left << std::setw(8) << t.skill
+          << std::right;
+    if (t.written != t.skill) human << " (" << t.written << ")";
+    human << "  " << t.where;
+    if (!t.object.empty()) human << "  object=" << t.object;
     const std::string params = sa::executor::TaskParameterText(t);
-    if (!params.empty()) std::cout << "  " << params;
-    std::cout << "\n";
+    if (!params.empty()) human << "  " << params;
+    human << "\n";
   }
   if (!a.json.empty()) sa::WriteJson(a.json, sa::executor::TaskModelJson(m));
 }

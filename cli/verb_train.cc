@@ -25,7 +25,7 @@ extern "C" void OnInterrupt(int) { g_stop.store(true); }
 
 struct Opts {
   std::string config, out, json;
-  int64_t seed = -1, total_steps = -1;
+  int64_t seed = -1, total_steps = -1;  // -1: the config's
   int threads = 2;
   bool resume = false, quiet = false;
 };
@@ -34,7 +34,6 @@ void Run(const Opts& o) {
   sa::ppo::TrainConfig cfg = sa::ppo::ReadTrainConfig(o.config);
   if (o.seed >= 0) cfg.seed = static_cast<uint64_t>(o.seed);
   if (o.total_steps > 0) cfg.total_steps = o.total_steps;
-  if (o.threads < 1) throw sa::InputError("--threads must be >= 1");
   // Under mpirun every rank trains its block of the envs and shards; rank 0 writes the run folder.
   sa::ppo::Dist& dist = sa::ppo::World();
   sa::ppo::RunOptions ro;
@@ -74,9 +73,10 @@ void Run(const Opts& o) {
               << "/checkpoints/last.ckpt; continue with --resume\n";
   if (!dist.root()) return;
   sa::Json& s = r.summary;
-  std::printf("run %s: %lld steps in %.1f s (%.0f steps/s)\n", ro.out_dir.c_str(),
-              static_cast<long long>(r.steps), r.wall_s, r.steps_per_s);
-  std::printf("final eval: %s\n", s["final_eval"].Dump(-1).c_str());
+  std::FILE* human = sa::cli::HumanFile(o.json);
+  std::fprintf(human, "run %s: %lld steps in %.1f s (%.0f steps/s)\n", ro.out_dir.c_str(),
+               static_cast<long long>(r.steps), r.wall_s, r.steps_per_s);
+  std::fprintf(human, "final eval: %s\n", s["final_eval"].Dump(-1).c_str());
   if (!o.json.empty()) sa::WriteJson(o.json, s);
 }
 
@@ -104,10 +104,12 @@ void SetupTrain(CLI::App& app) {
   auto* cmd = app.add_subcommand("train", "Train a skill agent with PPO (configs/train/*.yaml)");
   cmd->add_option("config", o->config, "train config, e.g. configs/train/pr_pr.yaml")->required();
   cmd->add_option("--out", o->out, "run folder (default runs/<config name>)");
-  cmd->add_option("--seed", o->seed, "run seed (overrides the config)");
-  cmd->add_option("--threads", o->threads, "threads for envs and the learner")
+  // The config's range of `seed:` (ppo/train_config.cc).
+  sa::cli::AddNumber(cmd, "--seed", o->seed, "run seed (overrides the config)", 0, INT64_MAX);
+  sa::cli::AddNumber(cmd, "--threads", o->threads, "threads for envs and the learner", 1, 1024)
       ->capture_default_str();
-  cmd->add_option("--total-steps", o->total_steps, "environment steps (overrides the config)");
+  sa::cli::AddNumber(cmd, "--total-steps", o->total_steps,
+                     "environment steps (overrides the config)", 1, INT64_MAX);
   cmd->add_flag("--resume", o->resume, "continue from the run folder's last checkpoint");
   cmd->add_flag("--quiet", o->quiet, "no progress line");
   cmd->add_option("--json", o->json, "write summary.json's content to FILE ('-' for stdout)");

@@ -18,7 +18,7 @@ namespace {
 struct TuneArgs {
   std::string env;
   int episodes = 100;
-  int64_t seed = 777;  // not the evaluation seed: tune and evaluate on different episodes
+  uint64_t seed = 777;  // not the evaluation seed: tune and evaluate on different episodes
   int threads = 2;
   bool write = false;
   std::string json;
@@ -58,7 +58,6 @@ std::string SetClassicalKey(const std::string& text, const std::string& key,
 }
 
 void RunTune(const TuneArgs& a) {
-  if (a.episodes < 1) throw InputError("--episodes: must be at least 1");
   envs::EnvConfig cfg = envs::LoadEnvConfig(a.env);
   const bool pc1 = cfg.common.skill == skills::ContactSkill::kPc1Pc1;
   // Grids around the feasibility study's gains (notes/contact-skill-physics.md): PI kp = 0.5 /
@@ -69,11 +68,12 @@ void RunTune(const TuneArgs& a) {
                                      : std::vector<double>{5e-5, 1e-4, 2e-4, 3e-4};
   envs::EvalOptions opt;
   opt.episodes = a.episodes;
-  opt.seed = static_cast<uint64_t>(a.seed);
+  opt.seed = a.seed;
   opt.threads = a.threads;
   std::vector<Candidate> all;
-  std::printf("%-12s %-12s %8s %10s\n", pc1 ? "kp_m_per_n" : "dir_gain", pc1 ? "ki_m_per_n" : "lat_m_per_n",
-              "success", pc1 ? "rmseN" : "mean|f|N");
+  std::FILE* human = HumanFile(a.json);
+  std::fprintf(human, "%-12s %-12s %8s %10s\n", pc1 ? "kp_m_per_n" : "dir_gain",
+               pc1 ? "ki_m_per_n" : "lat_m_per_n", "success", pc1 ? "rmseN" : "mean|f|N");
   for (double x : ga) {
     for (double y : gb) {
       envs::EnvConfig c = cfg;
@@ -86,7 +86,8 @@ void RunTune(const TuneArgs& a) {
       }
       envs::EvalResult r = envs::Evaluate(c, *envs::MakeBaseline("classical", c), opt);
       all.push_back({x, y, r.summary});
-      std::printf("%-12g %-12g %8.3f %10.3f\n", x, y, r.summary.success_rate, Cost(c.common.skill, r.summary));
+      std::fprintf(human, "%-12g %-12g %8.3f %10.3f\n", x, y, r.summary.success_rate,
+                   Cost(c.common.skill, r.summary));
     }
   }
   const Candidate* best = &all[0];
@@ -98,10 +99,11 @@ void RunTune(const TuneArgs& a) {
   }
   char summary[256];
   std::snprintf(summary, sizeof summary,
-                "skillagent tune: %zu candidates x %d episodes, seed %lld: success %.3f, %s %.3f",
-                all.size(), a.episodes, static_cast<long long>(a.seed), best->s.success_rate,
-                pc1 ? "force_rmse_n" : "mean_abs_force_n", Cost(cfg.common.skill, best->s));
-  std::printf("best: %g %g (%s)\n", best->a, best->b, summary);
+                "skillagent tune: %zu candidates x %d episodes, seed %llu: success %.3f, %s %.3f",
+                all.size(), a.episodes, static_cast<unsigned long long>(a.seed),
+                best->s.success_rate, pc1 ? "force_rmse_n" : "mean_abs_force_n",
+                Cost(cfg.common.skill, best->s));
+  std::fprintf(human, "best: %g %g (%s)\n", best->a, best->b, summary);
   Json j;
   j["env"] = skills::Name(cfg.common.skill);
   j[pc1 ? "kp_m_per_n" : "direction_gain"] = best->a;
@@ -132,9 +134,10 @@ void SetupTune(CLI::App& app) {
   auto args = std::make_shared<TuneArgs>();
   auto* cmd = app.add_subcommand("tune", "Grid-search the classical baseline's gains");
   cmd->add_option("--env", args->env, "Env config")->required();
-  cmd->add_option("--episodes", args->episodes, "Episodes per candidate");
-  cmd->add_option("--seed", args->seed, "Seed of the tuning episodes (default 777, not the eval seed)");
-  cmd->add_option("--threads", args->threads, "Worker threads");
+  AddNumber(cmd, "--episodes", args->episodes, "Episodes per candidate", 1, 100000000);
+  AddNumber(cmd, "--seed", args->seed,
+            "Seed of the tuning episodes (default 777, not the eval seed)", 0, UINT64_MAX);
+  AddNumber(cmd, "--threads", args->threads, "Worker threads", 1, 1024);
   cmd->add_flag("--write", args->write, "Store the best gains and the result in the config");
   cmd->add_option("--json", args->json, "Write the best candidate as JSON ('-' for stdout)");
   cmd->callback([args] { RunTune(*args); });

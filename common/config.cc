@@ -48,12 +48,24 @@ struct FdCloser {
   int fd;
   ~FdCloser() { ::close(fd); }
 };
+
+/// Why open(2) failed with `err`; a symbolic link to nothing is named as one, with its target.
+std::string OpenFailureReason(const std::string& path, int err) {
+  if (err == ENOENT) {
+    char target[4096];
+    const ssize_t n = ::readlink(path.c_str(), target, sizeof target);
+    if (n >= 0)
+      return "a dangling symbolic link to '" + std::string(target, static_cast<size_t>(n)) + "'";
+  }
+  return std::strerror(err);
+}
 }  // namespace
 
 std::string ReadFile(const std::string& path, const std::string& what, size_t max_bytes) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; its type is refused before any read.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) throw InputError(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
+  if (fd < 0)
+    throw InputError(path + ": cannot open " + what + " (" + OpenFailureReason(path, errno) + ")");
   FdCloser closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0)
@@ -332,7 +344,6 @@ YAML::Node ParseOrThrow(const std::string& text, const std::string& name) {
 }  // namespace
 
 ConfigReader ConfigReader::FromFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": file not found");
   return ConfigReader(ParseOrThrow(ReadFile(path, "config file"), path), path, "");
 }
 

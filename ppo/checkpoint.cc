@@ -216,15 +216,18 @@ void CheckpointData::Write(const std::string& path) const { WriteFileAtomic(path
 
 std::string ResolveCheckpointPath(const std::string& run_or_file) {
   namespace fs = std::filesystem;
-  if (fs::is_directory(run_or_file)) {
+  std::error_code ec;
+  if (fs::is_directory(run_or_file, ec)) {
     for (const char* name : {"checkpoints/best.ckpt", "checkpoints/last.ckpt"}) {
-      fs::path p = fs::path(run_or_file) / name;
-      if (fs::exists(p)) return p.string();
+      const fs::path p = fs::path(run_or_file) / name;
+      if (fs::exists(p, ec)) return p.string();
+      if (ec) throw InputError(p.string() + ": cannot open checkpoint (" + ec.message() + ")");
     }
     throw InputError(run_or_file + ": run folder has no checkpoints/best.ckpt or last.ckpt");
   }
-  if (!fs::exists(run_or_file)) throw InputError(run_or_file + ": no such checkpoint or run");
-  return run_or_file;
+  if (fs::symlink_status(run_or_file, ec).type() == fs::file_type::not_found)
+    throw InputError(run_or_file + ": no such checkpoint or run");
+  return run_or_file;  // a dangling or looping link, no permission, ...: ReadFile names them
 }
 
 namespace {

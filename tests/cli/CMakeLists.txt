@@ -26,3 +26,19 @@ target_compile_definitions(cli_precision_test PRIVATE
 # A PC1-PC1 policy is evaluated only where its action (action.residual) means the same.
 sa_test(cli_residual_test residual_cli_test.cc LIBS sa_common)
 add_dependencies(cli_residual_test skillagent)
+
+# Issue 26. The numeric options' validator and the check that no numeric option lacks a range.
+sa_test(cli_options_test options_test.cc ${PROJECT_SOURCE_DIR}/cli/options_common.cc
+  LIBS sa_common CLI11::CLI11)
+
+# Every command's numeric flags (nan, inf, negative, huge) and `--json -` (stdout holds the JSON
+# alone) through the command line; the commands and ranges from `skillagent flags --json`.
+sa_test(cli_numeric_flags_test numeric_flags_test.cc LIBS sa_common)
+add_dependencies(cli_numeric_flags_test skillagent)
+sa_test(cli_json_stdout_test json_stdout_test.cc LIBS sa_common)
+add_dependencies(cli_json_stdout_test skillagent)
+
+# Missing, dangling or looping links, no permission, a directory: exit 2 naming the path, for
+# every file option (configs, policies, checkpoints, task and robot files).
+sa_test(cli_unreadable_path_test unreadable_path_test.cc LIBS sa_common)
+add_dependencies(cli_unreadable_path_test skillagent)

@@ -279,23 +279,24 @@ TEST_F(BadInput, MjcfThatDoesNotFitTheSkillRefused) {
                  scene_file + ": no site named 'work'");
 }
 
-// IK input from the command line: Inf/NaN positions, NaN and non-unit quaternions, a bad time
-// step are refused (exit 2, quoting the value) instead of "did not converge" (exit 1).
+// IK input from the command line: Inf/NaN positions and quaternions and a bad time step are
+// refused by the flags' ranges (exit 2, naming the flag and the value), a non-unit quaternion by
+// the IK's input check, instead of "did not converge" (exit 1).
 TEST_F(BadInput, IkInputsRefusedWithTheValue) {
   const std::string ik = "robot ik --robot " + kSrc + "/configs/robots/fetch.yaml ";
-  EXPECT_REFUSED(Cli(ik + "--pos inf,0,0.5 --quat 1,0,0,0"),
-                 "target position (inf, 0, 0.5) is not finite");
-  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,nan --quat 1,0,0,0"),
-                 "target position (0.6, 0, nan) is not finite");
+  EXPECT_REFUSED(Cli(ik + "--pos inf,0,0.5 --quat 1,0,0,0"), "--pos: 'inf' is not a finite number");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,nan --quat 1,0,0,0"), "--pos: 'nan' is not a finite number");
   EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat nan,0,0,0"),
-                 "target quaternion (w, x, y, z) = (nan, 0, 0, 0) is not finite");
-  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 2,0,0,0"),
-                 "target quaternion (w, x, y, z) = (2, 0, 0, 0) is not a unit quaternion (norm 2;");
+                 "--quat: 'nan' is not a finite number");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 2,0,0,0"), "--quat: '2' is out of range [-1, 1]");
+  EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 1,1,0,0"),
+                 "target quaternion (w, x, y, z) = (1, 1, 0, 0) is not a unit quaternion (norm "
+                 "1.41421");
   EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 0,0,0,0"), "is not a unit quaternion (norm 0;");
   EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 1,0,0,0 --mode track --dt -0.05"),
-                 "time step -0.05 s must be finite and >= 0");
+                 "--dt: '-0.05' is out of range [0, 10]");
   EXPECT_REFUSED(Cli(ik + "--pos 0.6,0,0.5 --quat 1,0,0,0 --mode track --dt inf"),
-                 "time step inf s must be finite and >= 0");
+                 "--dt: 'inf' is not a finite number");
   // Rounded unit quaternions are normalised, not refused (0.7071^2 * 2 = 0.99998).
   const Result ok = Cli(ik + "--pos 0.6,0,0.8 --quat 0.7071,0,0.7071,0 --mode track --dt 0.05");
   EXPECT_NE(ok.code, 2) << ok.err;
