@@ -824,7 +824,10 @@ TEST(Scenes, CanDroppedOverTheBinLandsInIt) {
         EXPECT_GT(c[2], fz) << what;
         EXPECT_LT(c[2], rim - 0.02) << what;
         if (!executor_contacts) {
+          // On the scene's own contacts it stands on its base (1 deg: 1.2 mm across the 66 mm
+          // base); on the tool's spring it bounces and may end on its side.
           EXPECT_LT(speed, 0.005) << what << ": at rest";
+          EXPECT_LT(TiltDeg(d.get(), can), 1.0) << what << ": upright";
         }
         std::printf("can %-45s at (%+.3f, %+.3f, %+.3f) from the floor centre, tilt %5.1f deg, "
                     "%.3f m/s\n", what.c_str(), c[0] - fx, c[1] - fy, c[2] - fz,
