@@ -1,9 +1,8 @@
-# libFuzzer targets for every loader of outside input (docs/reliability.md). Configure a separate
-# build folder with clang:
-#   cmake -S . -B build-fuzz -DSA_FUZZ=ON -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
-#   cmake --build build-fuzz --target fuzz_all
-# The root CMakeLists.txt instruments the whole project (coverage + ASan + UBSan) when SA_FUZZ
-# is on; the targets add libFuzzer's main. scripts/fuzz.sh builds and runs them.
+# libFuzzer targets for every loader of outside input (docs/reliability.md), built in the
+# sanitized suite's folder (scripts/configure_sanitized.sh build-asan, then
+# cmake --build build-asan --target fuzz_all). The root CMakeLists.txt instruments the whole
+# project (coverage + ASan + UBSan) when SA_FUZZ is on; the targets add libFuzzer's main.
+# scripts/fuzz.sh builds and runs them.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SA_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()

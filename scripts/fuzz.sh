@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz/, clang, ASan + UBSan, leak checking on) in build-fuzz/ and
+# Builds the libFuzzer targets (fuzz/) in the sanitized build, build-asan/ (scripts/configure_sanitized.sh:
+# clang, ASan + UBSan, leak checking on; the sanitized suite shares its objects) and
 # runs each on its committed seed corpus (fuzz/corpus/<target>/).
 #   scripts/fuzz.sh --smoke            every target for 20 s (CI: .ci/run)
 #   scripts/fuzz.sh --runs 1000000     every target for 1M executions (the benchmark; with
@@ -8,11 +9,11 @@
 #   NO_BUILD=1 scripts/fuzz.sh ...    run the targets as built
 # Prints one line per target: executions, executions per second, new coverage units, findings.
 # A finding (crash, sanitizer report, leak, uncaught non-InputError exception, hang over 10 s,
-# out of memory) stops that target, leaves its input in build-fuzz/artifacts/<target>/ and makes
-# the script exit 1. New inputs go to build-fuzz/corpus/<target>/, never into fuzz/corpus/.
+# out of memory) stops that target, leaves its input in build-asan/artifacts/<target>/ and makes
+# the script exit 1. New inputs go to build-asan/corpus/<target>/, never into fuzz/corpus/.
 # The hang limit (-timeout=10) is wall-clock time: on an oversubscribed machine, or at a low
 # priority (nice, a niced autogroup), a starved target can report a false timeout; rerun the input
-# alone (build-fuzz/fuzz/<target> INPUT) to tell, and run the benchmark at normal priority.
+# alone (build-asan/fuzz/<target> INPUT) to tell, and run the benchmark at normal priority.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=-1
@@ -34,10 +35,10 @@ all=(fuzz_env_config fuzz_train_config fuzz_robot_config fuzz_task_model fuzz_no
 targets=("$@")
 (( ${#targets[@]} )) || targets=("${all[@]}")
 
-build=${BUILD_DIR:-build-fuzz}
+# The sanitized suite's build (scripts/test.sh --sanitize): after it, only the targets link.
+build=${BUILD_DIR:-build-asan}
 if [[ -z ${NO_BUILD:-} ]]; then  # NO_BUILD=1: run the targets as built
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSA_FUZZ=ON -DSA_OPENMP=OFF -DSA_MPI=OFF \
-    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+  scripts/configure_sanitized.sh "$build"
   cmake --build "$build" -j "$(nproc)" --target "${targets[@]}" >/dev/null
 fi
 

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ninja-build
   libmujoco-dev libqhull-dev
   libmujoco-samples  # mujoco-testspeed, mujoco-testxml: the physics limit and model checks (benchmarks)
   libeigen3-dev libyaml-cpp-dev libhdf5-dev hdf5-tools
@@ -14,7 +14,7 @@ packages=(
   ffmpeg  # skillagent run --video
   nlohmann-json3-dev zlib1g-dev
   openmpi-bin libopenmpi-dev  # mpirun -np N skillagent train (optional at build time)
-  clang  # libFuzzer targets (scripts/fuzz.sh)
+  clang libomp-dev  # the sanitized build (ASan + UBSan + libFuzzer's coverage, OpenMP): scripts/configure_sanitized.sh
 )
 
 missing=()

@@ -3,7 +3,7 @@
 #   scripts/test.sh [ctest args]             the suite in build/ (BUILD_DIR overrides)
 #   scripts/test.sh --sanitize [ctest args]  the whole suite again under AddressSanitizer +
 #                                            UndefinedBehaviorSanitizer (-fno-sanitize-recover=all,
-#                                            leak checking on) in build-asan/ (CI: .ci/run)
+#                                            leak checking on) in build-asan/, clang (CI: .ci/run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sanitize=0
@@ -16,16 +16,18 @@ scripts/setup.sh
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 if (( sanitize )); then
   build=${BUILD_DIR:-build-asan}
-  # -g1: line numbers in the reports. MuJoCo, OpenMP, HDF5 and yaml-cpp come from Debian,
-  # uninstrumented; findings inside them are suppressed by name in tests/sanitizers/ (none of
-  # the project's own code is).
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSA_SANITIZE=ON \
-    -DCMAKE_CXX_FLAGS=-g1 -DCMAKE_C_FLAGS=-g1 >/dev/null
+  # clang, ASan + UBSan + libFuzzer's coverage in every library: the same build the fuzz targets
+  # link (scripts/fuzz.sh). MuJoCo, OpenMP, HDF5 and yaml-cpp come from Debian, uninstrumented;
+  # findings inside them are suppressed by name in tests/sanitizers/ (none of the project's own
+  # code is).
+  scripts/configure_sanitized.sh "$build"
   supp=$PWD/tests/sanitizers
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp}
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$supp/lsan.supp:print_suppressions=0}
-  timeout=1800
+  # Per test: the slowest sanitized test takes about a minute (docs/reliability.md); a hang is
+  # caught within five.
+  timeout=300
   # The MPI tests run in the plain suite only: under mpirun, Open MPI's uninstrumented runtime
   # leaks allocations from plugins it has unloaded ("<unknown module>" frames), which LeakSanitizer
   # cannot attribute to a library to suppress.
@@ -35,7 +37,8 @@ else
   exclude=()
   build=${BUILD_DIR:-build}
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  timeout=300
+  # Per test: the slowest plain test takes under 10 s; a hang is caught within two minutes.
+  timeout=120
 fi
 cmake --build "$build" -j "$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout "$timeout" "${exclude[@]}" "$@"

@@ -62,8 +62,11 @@ class CliFixture : public ::testing::Test {
 
  private:
   Result Run(const std::string& args, const std::string& env, int timeout_s) const {
-    const std::string cmd = "OMP_WAIT_POLICY=passive " + env + " timeout -s KILL " +
-                            std::to_string(timeout_s) + " " + kSkillagent + " " + args + " >" +
+    // `env` applies to skillagent alone (through env(1)): a preloaded library built with the
+    // sanitizers would not load into the uninstrumented timeout(1).
+    const std::string cmd = "OMP_WAIT_POLICY=passive timeout -s KILL " +
+                            std::to_string(timeout_s) + " env " + env + " " + kSkillagent + " " +
+                            args + " >" +
                             (dir_ / "out.txt").string() + " 2>" + (dir_ / "err.txt").string();
     const int rc = std::system(cmd.c_str());
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ReadText(dir_ / "out.txt"),

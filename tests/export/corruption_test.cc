@@ -164,7 +164,9 @@ TEST(PolicyFileCorruption, NonFiniteValuesAreNamed) {
       {"/actor/layer_0/kernel", NAN}, {"/actor/layer_1/bias", INFINITY},
       {"/actor/layer_2/kernel", -INFINITY}, {"/obs/var", NAN}, {"/action/log_std", INFINITY},
       {"/reference/obs", NAN}};
-  for (const auto& [path, value] : cases) {
+  for (const auto& c : cases) {
+    const char* path = c.first;  // clang 14 cannot capture a structured binding
+    const double value = c.second;
     const std::string bad = EditImage(good, [&](hid_t f) {
       ModifyDataset(f, path, [&](std::vector<double>& v) { v[1] = value; });
     });

@@ -7,3 +7,8 @@ target_include_directories(sa_alloc_counter_preload PRIVATE ${PROJECT_SOURCE_DIR
 
 # The counter itself: every allocation function and operator new is seen.
 sa_test(alloc_counter_test alloc_counter_test.cc LIBS sa_alloc_counter)
+if(SA_FUZZ)
+  # Preloaded into uninstrumented programs too (timeout, sh): no libFuzzer coverage hooks, whose
+  # runtime (__sancov_*) only the fuzz targets link.
+  target_compile_options(sa_alloc_counter_preload PRIVATE -fno-sanitize=fuzzer-no-link)
+endif()
