@@ -24,10 +24,10 @@ observation:
   # The paper's observation plus the previous 2 (observation, action) pairs: the policy can then
   # integrate like the PI (memoryless: rmse 1.3x the PI's; 1 step: 1.1-1.3x; 2: 0.96-1.05x).
   history_steps: 2
-  # Not the running sum of the normal force error (session 5: settled RMSE 0.67 -> 0.48 N for a
-  # policy acting alone): with action.residual the PI below keeps that integral, and a residual
-  # policy that also saw it settled worse (0.36 / 0.51 N against 0.32 / 0.37 N without it,
-  # seeds 1 / 2; docs/training.md, session 8).
+  # Not the running sum of the normal force error (it helps a policy acting alone: settled RMSE
+  # 0.67 -> 0.48 N): with action.residual the PI below keeps that integral, and a residual
+  # policy that also sees it settles worse (0.36 / 0.51 N against 0.32 / 0.37 N without it,
+  # seeds 1 / 2; docs/experiments/2026-12-residual-corrections.md).
   error_integral: false
   # The normal force error e_n = (df/|df|).n (f_desk + 1/2) f_step the ten values above encode,
   # as one more input (a product a tanh network only approximates): with the residual, settled
@@ -57,12 +57,12 @@ action:
   # PI settles (a 0.03 bias is 0.1 mm per step, ~0.2 N) are exactly zero, so the PI's integral
   # holds f_c alone there. With action_cost 2, seeds 1-3: settled RMSE 0.179 / 0.225 / 0.235 ->
   # 0.192 / 0.193 / 0.196 N (PI 0.208) and RMSE 0.99-1.04x -> 0.97-0.99x the PI's
-  # (docs/training.md, session 10).
+  # (docs/experiments/2026-12-residual-corrections.md).
   correction_dead_zone: 0.15
 reward:
   # - 2 |a_t|: the correction's price, spent where it pays (the first steps' transient). Without
-  # the dead zone 5 was best (settled 0.179-0.235 N); with it 2 (1: 0.199-0.221 N, 0: 0.203-0.213
-  # N, 5: 0.189-0.208 N at RMSE 0.99-1.02x; docs/training.md, session 10).
+  # the dead zone 5 is best (settled 0.179-0.235 N); with it 2 (1: 0.199-0.221 N, 0: 0.203-0.213
+  # N, 5: 0.189-0.208 N at RMSE 0.99-1.02x; docs/experiments/2026-12-residual-corrections.md).
   action_cost: 2
 classical:
   kp_m_per_n: 0.0002

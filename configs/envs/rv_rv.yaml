@@ -35,17 +35,17 @@ reward:
   # - 1 N per degree between c_t and the true direction (a privileged term: the simulator's truth,
   # never observed). The rules are judged in c_t's frame, so the frame must be the constraint's:
   # RV-RV's estimate followed the door 37 deg off (it tracked by yielding), 1.7 deg with it, at
-  # 0.93x the classical force; PR-PR 2.1 -> 0.9 deg and 1.125x -> 1.04x (docs/training.md).
+  # 0.93x the classical force; PR-PR 2.1 -> 0.9 deg and 1.125x -> 1.04x (docs/experiments/2026-12-robustness-and-budgets.md).
   direction_cost_n_per_deg: 1.0
 action:
   mode: direction_and_yield
   dc_max: 0.05
   yield_max_m: 0.005
   # The policy's action is a correction added to the classical admittance's below on the same
-  # observation (residual policy learning, session 9): training starts from a law that opens the
-  # door, and 600k steps (51.6 s on 2 threads, the median of 8 in session 11, float32 learner) reach
-  # 0.77-0.88x its force on seeds 1-3 where the policy alone needed 800k; every robustness row
-  # holds (docs/training.md).
+  # observation (residual policy learning): training starts from a law that opens the door, and
+  # 600k steps (51.6 s on 2 threads, the median of 8 runs, float32 learner) reach 0.77-0.88x its
+  # force on seeds 1-3 where the policy alone needs 800k; every robustness row holds
+  # (docs/training.md).
   residual: classical
 classical:
   direction_gain: 0.02

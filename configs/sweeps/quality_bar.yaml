@@ -1,8 +1,8 @@
-# Issue 3's quality bar as a sweep (`skillagent sweep`, docs/training.md; bench/train_all.sh runs
+# The quality bar as a sweep (`skillagent sweep`, docs/training.md; bench/train_all.sh runs
 # it): the three contact skills and the paper's direction-only PR-PR / RV-RV variants, seeds 1-3,
 # each trained policy and the classical baseline evaluated on the same 500 episodes of eval seed
 # 12345. The bar: success >= 0.98 and the policy's force figure within 1.1x the classical
-# controller's (PC1-PC1: the force rmse, and detach and overforce rates <= 0.01); issue 12 adds
+# controller's (PC1-PC1: the force rmse, and detach and overforce rates <= 0.01), and
 # RV-RV's final direction error <= 3 deg and PC1-PC1's settled force RMSE (after the first 20
 # steps) no worse than the PI's.
 seeds: [1, 2, 3]

@@ -2,10 +2,10 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/pc1_pc1.yaml
 n_envs: 8
-total_steps: 200000    # 24.4 s on 2 threads (median of 3, session 10; session 9's config took 19.9 s on a faster day) (session 8: 600k, 72.6 s; settled 0.25-0.31 N, docs/training.md)
+total_steps: 200000    # meets the whole bar on seeds 1-3 inside 60 s on 2 threads (median 27.2 s, docs/training.md); longer budgets learn more settled error (docs/experiments/2026-12-residual-corrections.md)
 seed: 1
 env_overrides:
-  # Beyond the evaluated ranges (issue 12): errors to 18 deg (1.8x the evaluated 10 deg), a hand
+  # Beyond the evaluated ranges: errors to 18 deg (1.8x the evaluated 10 deg), a hand
   # coupling from 0.35x to 3x the 5 kN/m weld and contact stiffness 3-40 kN/m (robots differ).
   randomisation:
     max_error_deg: 18
@@ -18,7 +18,7 @@ ppo:
   n_epochs: 10
   learning_rate: 3.0e-4
   lr_schedule: linear     # annealed to 0 at total_steps
-  gamma: 0.9              # SB3 0.99: rmse 1.46x classical (memoryless obs); 0.9: 1.30-1.33x (docs/training.md)
+  gamma: 0.9              # SB3 0.99: rmse 1.46x classical (memoryless obs); 0.9: 1.30-1.33x (docs/experiments/2026-12-ppo-defaults.md)
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
@@ -39,7 +39,7 @@ normalize:
 eval:
   every_steps: 50000
   # Evaluations from here on only: seeds 1-3's best checkpoints are their last (200k), and an
-  # earlier evaluation (100 episodes) costs about 0.55 s of a 2-thread run (docs/training.md).
+  # earlier evaluation (100 episodes) costs about 0.55 s of a 2-thread run (docs/experiments/2026-12-training-time.md).
   start_steps: 150000
   episodes: 100
   seed: 424242            # held out: never a training seed, and not the quality-bar seed 12345

@@ -2,7 +2,7 @@
 # Defaults are SB3's unless noted; the rollout per iteration is n_steps x n_envs samples.
 env: ../envs/rv_rv_direction_only.yaml
 n_envs: 8
-total_steps: 500000     # 40-44 s on 1 thread (docs/training.md)
+total_steps: 500000     # converges by 500k (docs/experiments/2026-12-ppo-defaults.md)
 seed: 1
 ppo:
   n_steps: 256            # per env (8 x 256 = 2048 samples per iteration, as SB3's n_steps)
@@ -10,7 +10,7 @@ ppo:
   n_epochs: 10
   learning_rate: 3.0e-4
   lr_schedule: linear     # annealed to 0 at total_steps
-  gamma: 0.95             # SB3 0.99 left 3.1x classical force; 0.995 learned to end episodes by the safety stop (docs/training.md)
+  gamma: 0.95             # SB3 0.99 left 3.1x classical force; 0.995 learned to end episodes by the safety stop (docs/experiments/2026-12-ppo-defaults.md)
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
