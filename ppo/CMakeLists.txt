@@ -44,3 +44,8 @@ if(SA_PPO_NATIVE)
       COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16")
   endif()
 endif()
+if(NOT SA_HAS_MARCH_NATIVE)
+  # The baseline path keeps the kernels' 8-lane vector types (passed between inlined helpers of
+  # this file only), which the compiler notes would be passed differently with AVX.
+  set_source_files_properties(learner.cc PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+endif()

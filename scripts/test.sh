@@ -48,5 +48,8 @@ ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout "$timeout"
 # must be a test of the suite.
 status=0
 /usr/bin/python3 scripts/report_skips.py "$build" || status=1
-/usr/bin/python3 scripts/check_doc_tests.py "$build" || status=1
+# The docs cite the plain suite's tests (the sanitized build has no asan.* duplicates): checked once.
+if (( ! sanitize )); then
+  /usr/bin/python3 scripts/check_doc_tests.py "$build" || status=1
+fi
 exit "$status"
