@@ -12,21 +12,12 @@
 
 #include "fuzz/fuzz_util.h"
 #include "policies/policy.h"
+#include "fuzz/checkpoint_reseal.h"
 #include "ppo/checkpoint.h"
 
 namespace {
 
-// The header ppo::CheckpointData::Serialize writes, for the payload behind the input's first
-// 32 bytes; the input's version and record count are kept, so mutations of those still count.
-std::string WithMatchingHeader(std::string s) {
-  constexpr size_t kHeader = sa::ppo::kCheckpointHeaderBytes;
-  if (s.size() < kHeader) s.resize(kHeader, '\0');
-  uint32_t version, count;
-  std::memcpy(&version, s.data() + 8, 4);
-  std::memcpy(&count, s.data() + 12, 4);
-  const std::string_view payload(s.data() + kHeader, s.size() - kHeader);
-  return sa::ppo::CheckpointHeader(payload, count, version).append(payload);
-}
+using sa::fuzz::WithMatchingHeader;
 
 std::string TempPath() {
   const char* dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";

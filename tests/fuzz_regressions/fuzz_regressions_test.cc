@@ -14,6 +14,7 @@
 
 #include "common/config.h"
 #include "envs/env_config.h"
+#include "fuzz/checkpoint_reseal.h"
 #include "ppo/checkpoint.h"
 
 namespace {
@@ -45,17 +46,7 @@ std::string InputErrorOf(F&& load) {
   return {};
 }
 
-// fuzz_checkpoint's second step: the header rewritten to match the payload behind the input's
-// first 32 bytes (version and record count kept), so the record parser sees the mutation.
-std::string WithMatchingHeader(std::string s) {
-  constexpr size_t kHeader = sa::ppo::kCheckpointHeaderBytes;
-  if (s.size() < kHeader) s.resize(kHeader, '\0');
-  uint32_t version, count;
-  std::memcpy(&version, s.data() + 8, 4);
-  std::memcpy(&count, s.data() + 12, 4);
-  const std::string_view payload(s.data() + kHeader, s.size() - kHeader);
-  return sa::ppo::CheckpointHeader(payload, count, version).append(payload);
-}
+using sa::fuzz::WithMatchingHeader;
 
 // The bytes in a file of the process's own (removed at scope exit), as fuzz_checkpoint and the
 // CLI read them.
