@@ -64,14 +64,30 @@ function(sa_openmp target)
   endif()
 endfunction()
 
-# Component order follows the dependency direction; folders not yet present are skipped.
-set(SA_COMPONENTS common physics policies envs ppo export skills robots render executor)
+# Component order follows the dependency direction. Every component is required: a missing folder
+# is a configure error naming it, never a smaller build.
+set(SA_COMPONENTS common physics policies skills envs ppo export robots render executor cli)
 foreach(dir IN LISTS SA_COMPONENTS)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
+  if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    message(FATAL_ERROR "component ${dir}/ is missing (${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt): "
+                        "every component in SA_COMPONENTS is required")
   endif()
+  add_subdirectory(${dir})
 endforeach()
-add_subdirectory(cli)
+
+# `cmake --install`: the binary to bin/, and the data `skillagent` reads by default (configs/, the
+# MJCF models and committed policies under models/, the Python report scripts) to
+# share/skillagents/ in the source tree's layout, so that the configs' relative paths
+# (../../models/...) hold there too. common/config.h SourceDir() finds it from the binary.
+include(GNUInstallDirs)
+set(SA_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/skillagents)
+install(TARGETS skillagent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs models DESTINATION ${SA_INSTALL_DATADIR})
+# The Python the CLI runs: `eval --report` (report.py), `run --report` (run_report.py),
+# `bench policy` / `bench learner` (the PyTorch references).
+install(PROGRAMS scripts/report.py scripts/run_report.py scripts/policy_reference.py
+                 scripts/learner_reference.py
+        DESTINATION ${SA_INSTALL_DATADIR}/scripts)
 
 if(SA_FUZZ)
   add_subdirectory(fuzz)
@@ -79,6 +95,3 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
-if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()

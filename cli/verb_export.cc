@@ -9,9 +9,7 @@
 #include "common/json.h"
 #include "export/policy_writer.h"
 #include "policies/policy.h"
-#ifdef SA_EXPORT_HAVE_PPO
 #include "export/from_checkpoint.h"
-#endif
 
 namespace {
 
@@ -38,11 +36,7 @@ void RunExport(const ExportArgs& a) {
     data = policies::RandomPolicyData(dims.front(), hidden, dims.back(), a.seed);
   } else {
     if (a.input.empty()) throw InputError("export: give RUN_OR_CHECKPOINT (or --random DIMS)");
-#ifdef SA_EXPORT_HAVE_PPO
     data = exporter::LoadCheckpointAsPolicyData(a.input, opt);
-#else
-    throw InputError("export: this build has no trainer (ppo/); only --random is available");
-#endif
   }
   if (!a.command.empty()) data.command = a.command;
   std::cerr << "export: writing " << a.out << "\n";

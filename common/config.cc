@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -214,11 +215,25 @@ void AppendToFile(const std::string& path, const std::string& text) {
 
 std::string SourceDir() {
   if (const char* env = std::getenv("SA_SOURCE_DIR"); env && *env) return env;
-#ifdef SA_SOURCE_DIR_DEFAULT
-  return SA_SOURCE_DIR_DEFAULT;
-#else
-  return ".";
-#endif
+  // The binary does not move while it runs: found once.
+  static const std::string found = [] {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) return std::string(SA_SOURCE_DIR_DEFAULT);
+    // An install: <prefix>/bin/skillagent beside <prefix>/share/skillagents.
+    const fs::path share = exe.parent_path().parent_path() / "share" / "skillagents";
+    if (fs::is_directory(share, ec)) return share.lexically_normal().string();
+    // The build tree: the source tree it was configured from.
+    const fs::path build = fs::weakly_canonical(SA_BINARY_DIR_DEFAULT, ec);
+    if (!ec) {
+      const auto [b, e] = std::mismatch(build.begin(), build.end(), exe.begin(), exe.end());
+      if (b == build.end()) return std::string(SA_SOURCE_DIR_DEFAULT);
+    }
+    // Neither: the install's path, so that a missing file is named where it belongs.
+    return share.lexically_normal().string();
+  }();
+  return found;
 }
 
 std::string ResolveRelative(const std::string& config_file, const std::string& path) {

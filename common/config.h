@@ -106,8 +106,10 @@ class ConfigReader {
   std::shared_ptr<std::set<std::string>> opened_;
 };
 
-/// Path of the project's source tree (for resolving relative asset paths in configs): the
-/// SA_SOURCE_DIR environment variable, else the directory the binary was configured from.
+/// The data folder the CLI's defaults live in (configs/, models/, scripts/): the SA_SOURCE_DIR
+/// environment variable if set; else <exe dir>/../share/skillagents when that exists (an
+/// installed binary, `cmake --install`); else the source tree a binary in the build tree was
+/// configured from; else the install's path (a binary copied elsewhere names what it misses).
 std::string SourceDir();
 
 /// Resolves `path` relative to the directory of `config_file` if relative; keeps absolute paths.

@@ -3,28 +3,17 @@
 option(SA_PPO_NATIVE "Compile the PPO learner for the build machine's CPU (-march=native)" ON)
 
 set(sa_ppo_sources
-  checkpoint.cc evaluate.cc gae.cc learner.cc model.cc running_stats.cc
+  checkpoint.cc dist.cc evaluate.cc gae.cc learner.cc model.cc run.cc running_stats.cc
   sweep.cc train_config.cc trainer.cc)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run.cc)
-  list(APPEND sa_ppo_sources run.cc)
-endif()
-if(NOT TARGET sa_envs)
-  # Until envs/ has its own target: compile the VecEnv here.
-  list(APPEND sa_ppo_sources ${PROJECT_SOURCE_DIR}/envs/vec_env.cc)
-endif()
-list(APPEND sa_ppo_sources dist.cc)
 if(MPI_CXX_FOUND)
   list(APPEND sa_ppo_sources dist_mpi.cc)
 endif()
 sa_library(sa_ppo ${sa_ppo_sources})
-target_link_libraries(sa_ppo PUBLIC sa_policies sa_common Eigen3::Eigen)
+target_link_libraries(sa_ppo PUBLIC sa_envs sa_policies sa_common Eigen3::Eigen)
 if(MPI_CXX_FOUND)
   # ppo/dist.h: the MPI process group; SA_HAVE_MPI also tells the tests to run the MPI tests.
   target_link_libraries(sa_ppo PUBLIC MPI::MPI_CXX)
   target_compile_definitions(sa_ppo PUBLIC SA_HAVE_MPI=1)
-endif()
-if(TARGET sa_envs)
-  target_link_libraries(sa_ppo PUBLIC sa_envs)
 endif()
 sa_openmp(sa_ppo)
 # Eigen must not spawn its own threads: the learner parallelises over fixed shards itself.

@@ -12,9 +12,13 @@ function(sa_test name)
     "SA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(d IN LISTS test_dirs)
-  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
-    add_subdirectory(${d})
+# Every folder is required (tests/sanitizers/ holds suppression files only): support/ first, for
+# the allocation counter the others link.
+set(sa_test_dirs support common policies skills envs ppo export robots executor cli determinism
+    fuzz_regressions)
+foreach(d IN LISTS sa_test_dirs)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+    message(FATAL_ERROR "tests/${d}/ is missing (tests/${d}/CMakeLists.txt)")
   endif()
+  add_subdirectory(${d})
 endforeach()

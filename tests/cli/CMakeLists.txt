@@ -3,11 +3,7 @@
 sa_test(cli_bad_input_test bad_input_test.cc LIBS sa_common)
 add_dependencies(cli_bad_input_test skillagent)
 
-sa_test(shipped_configs_test shipped_configs_test.cc LIBS sa_envs sa_ppo sa_robots)
-if(TARGET sa_executor)
-  target_link_libraries(shipped_configs_test PRIVATE sa_executor)
-  target_compile_definitions(shipped_configs_test PRIVATE SA_HAVE_EXECUTOR=1)
-endif()
+sa_test(shipped_configs_test shipped_configs_test.cc LIBS sa_envs sa_ppo sa_robots sa_executor)
 
 # Environment faults (read-only folder, full disk) and SIGINT/SIGTERM through the command line.
 sa_test(cli_reliability_test reliability_test.cc LIBS sa_ppo)
@@ -42,3 +38,11 @@ add_dependencies(cli_json_stdout_test skillagent)
 # every file option (configs, policies, checkpoints, task and robot files).
 sa_test(cli_unreadable_path_test unreadable_path_test.cc LIBS sa_common)
 add_dependencies(cli_unreadable_path_test skillagent)
+
+# `cmake --install` into a fresh prefix; the installed binary's `eval --report` and `run --report`
+# from outside the source tree, finding configs/, models/ and the report scripts in the prefix.
+# Traced with strace (no file of the source tree opened) except under the sanitizers, whose leak
+# checker cannot run under a tracer.
+add_test(NAME cli.install_eval_and_run_reports COMMAND sh
+  ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+  ${PROJECT_SOURCE_DIR} $<IF:$<OR:$<BOOL:${SA_SANITIZE}>,$<BOOL:${SA_FUZZ}>>,notrace,trace>)

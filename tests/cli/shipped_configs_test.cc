@@ -13,9 +13,7 @@
 #include "ppo/sweep.h"
 #include "ppo/train_config.h"
 #include "robots/robot.h"
-#ifdef SA_HAVE_EXECUTOR
 #include "executor/task_model.h"
-#endif
 
 namespace {
 
@@ -43,11 +41,9 @@ void LoadSweep(const std::string& path) {
 
 void LoadRobot(const std::string& path) { EXPECT_NE(sa::robots::Robot::Load(path), nullptr); }
 
-#ifdef SA_HAVE_EXECUTOR
 void LoadTask(const std::string& path) {
   EXPECT_FALSE(sa::executor::LoadTaskModel(path).tasks.empty()) << path;
 }
-#endif
 
 TEST(ShippedConfigs, EveryConfigLoadsWithItsLoader) {
   const std::map<std::string, void (*)(const std::string&)> loaders = {
@@ -55,18 +51,13 @@ TEST(ShippedConfigs, EveryConfigLoadsWithItsLoader) {
       {"train", LoadTrain},
       {"robots", LoadRobot},
       {"sweeps", LoadSweep},
-#ifdef SA_HAVE_EXECUTOR
       {"tasks", LoadTask},
-#endif
   };
   std::map<std::string, int> loaded;
   for (const auto& e : fs::recursive_directory_iterator(kConfigs)) {
     if (!e.is_regular_file() || (e.path().extension() != ".yaml" && e.path().extension() != ".yml"))
       continue;
     const std::string kind = fs::relative(e.path(), kConfigs).begin()->string();
-#ifndef SA_HAVE_EXECUTOR
-    if (kind == "tasks") continue;  // built without the executor: no task loader
-#endif
     const auto it = loaders.find(kind);
     if (it == loaders.end()) {
       ADD_FAILURE() << e.path() << ": no loader for configs/" << kind << "/ in this test";

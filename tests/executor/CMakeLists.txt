@@ -3,10 +3,6 @@
 # builds them (from configs/envs/ and the policy files), which needs sa_envs beside sa_executor.
 file(GLOB executor_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 list(FILTER executor_tests EXCLUDE REGEX "/regression_test\\.cc$")
-if(TARGET sa_executor AND executor_tests)
-  sa_test(executor_test ${executor_tests} LIBS sa_executor)
-endif()
-if(TARGET sa_executor AND TARGET sa_envs)
-  sa_test(executor_regression_test ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.cc
-          LIBS sa_executor sa_envs)
-endif()
+sa_test(executor_test ${executor_tests} LIBS sa_executor)
+sa_test(executor_regression_test ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.cc
+        LIBS sa_executor sa_envs)

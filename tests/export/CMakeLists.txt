@@ -28,23 +28,21 @@ if(NOT SA_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # The command line: bad policy files exit 2; export + bench round trip.
-if(TARGET skillagent)
-  add_test(NAME cli.version_is_the_projects COMMAND sh -c
-    "$<TARGET_FILE:skillagent> --version | grep -qx 'skillagent ${PROJECT_VERSION}'")
-  add_test(NAME cli.policy_missing_file_exits_2 COMMAND sh -c
-    "$<TARGET_FILE:skillagent> bench policy --policy /nonexistent/p.h5; test $? -eq 2")
-  add_test(NAME cli.policy_not_hdf5_exits_2 COMMAND sh -c
-    "$<TARGET_FILE:skillagent> bench policy --policy ${PROJECT_SOURCE_DIR}/docs/policy-format.md; test $? -eq 2")
-  # Allocations counted by the preloaded counter (the shipped binary has none): exactly 0.
-  add_test(NAME cli.export_random_and_bench_policy COMMAND sh -c
-    "set -e; d=$(mktemp -d); $<TARGET_FILE:skillagent> export --random 10,64,64,3 -o $d/p.h5 --json $d/e.json; LD_PRELOAD=$<TARGET_FILE:sa_alloc_counter_preload> $<TARGET_FILE:skillagent> bench policy --policy $d/p.h5 --calls 2000 --repeats 1 --json $d/b.json; python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); print(j[\"allocations\"], \"allocations in\", j[\"allocation_calls\"], \"calls\"); sys.exit(0 if j[\"allocations\"] == 0 and j[\"allocation_calls\"] >= 10000 else 1)' $d/b.json; rm -rf $d")
-  # Without the counter the benchmark says so instead of claiming 0.
-  add_test(NAME cli.bench_policy_without_counter_reports_null COMMAND sh -c
-    "set -e; d=$(mktemp -d); $<TARGET_FILE:skillagent> export --random 4,8,2 -o $d/p.h5; $<TARGET_FILE:skillagent> bench policy --policy $d/p.h5 --calls 200 --repeats 1 --json $d/b.json; python3 -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))[\"allocations\"] is None else 1)' $d/b.json; rm -rf $d")
-  if(SA_SANITIZE)
-    # AddressSanitizer checks that its runtime is the first library; the preloaded counter is
-    # built with it (it counts through ASan's allocator hook) and may come first.
-    set_tests_properties(cli.export_random_and_bench_policy PROPERTIES
-      ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
-  endif()
+add_test(NAME cli.version_is_the_projects COMMAND sh -c
+  "$<TARGET_FILE:skillagent> --version | grep -qx 'skillagent ${PROJECT_VERSION}'")
+add_test(NAME cli.policy_missing_file_exits_2 COMMAND sh -c
+  "$<TARGET_FILE:skillagent> bench policy --policy /nonexistent/p.h5; test $? -eq 2")
+add_test(NAME cli.policy_not_hdf5_exits_2 COMMAND sh -c
+  "$<TARGET_FILE:skillagent> bench policy --policy ${PROJECT_SOURCE_DIR}/docs/policy-format.md; test $? -eq 2")
+# Allocations counted by the preloaded counter (the shipped binary has none): exactly 0.
+add_test(NAME cli.export_random_and_bench_policy COMMAND sh -c
+  "set -e; d=$(mktemp -d); $<TARGET_FILE:skillagent> export --random 10,64,64,3 -o $d/p.h5 --json $d/e.json; LD_PRELOAD=$<TARGET_FILE:sa_alloc_counter_preload> $<TARGET_FILE:skillagent> bench policy --policy $d/p.h5 --calls 2000 --repeats 1 --json $d/b.json; python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); print(j[\"allocations\"], \"allocations in\", j[\"allocation_calls\"], \"calls\"); sys.exit(0 if j[\"allocations\"] == 0 and j[\"allocation_calls\"] >= 10000 else 1)' $d/b.json; rm -rf $d")
+# Without the counter the benchmark says so instead of claiming 0.
+add_test(NAME cli.bench_policy_without_counter_reports_null COMMAND sh -c
+  "set -e; d=$(mktemp -d); $<TARGET_FILE:skillagent> export --random 4,8,2 -o $d/p.h5; $<TARGET_FILE:skillagent> bench policy --policy $d/p.h5 --calls 200 --repeats 1 --json $d/b.json; python3 -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))[\"allocations\"] is None else 1)' $d/b.json; rm -rf $d")
+if(SA_SANITIZE)
+  # AddressSanitizer checks that its runtime is the first library; the preloaded counter is
+  # built with it (it counts through ASan's allocator hook) and may come first.
+  set_tests_properties(cli.export_random_and_bench_policy PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0")
 endif()

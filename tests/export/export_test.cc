@@ -13,13 +13,11 @@
 #include "common/rng.h"
 #include "export/policy_writer.h"
 #include "tests/export/test_util.h"
-#ifdef SA_EXPORT_HAVE_PPO
 #include "export/from_checkpoint.h"
 #include "envs/factory.h"
 #include "policies/policy_controller.h"
 #include "ppo/checkpoint.h"
 #include "ppo/evaluate.h"
-#endif
 
 namespace sa::testing {
 namespace {
@@ -145,7 +143,6 @@ TEST(PolicyExport, ATrainerReferenceSetMustBeReproduced) {
   EXPECT_THROW(exporter::PolicyFileImage(d), InputError);
 }
 
-#ifdef SA_EXPORT_HAVE_PPO
 ppo::CheckpointPolicy RandomCheckpoint(uint64_t seed) {
   const PolicyData d = policies::RandomPolicyData(10, {64, 64}, 3, seed);
   ppo::CheckpointPolicy c;
@@ -233,7 +230,6 @@ TEST(PolicyExport, EvalThroughThePolicyFileEqualsTheCheckpoint) {
     EXPECT_EQ(a[i].peak_force_n, b[i].peak_force_n);
   }
 }
-#endif
 
 }  // namespace
 }  // namespace sa::testing
