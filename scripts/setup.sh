@@ -12,6 +12,7 @@ packages=(
   libglfw3-dev liblodepng-dev xvfb xauth libgl1-mesa-dri libglx-mesa0
   python3-numpy python3-h5py python3-matplotlib
   ffmpeg  # skillagent run --video
+  strace  # cli.install_eval_and_run_reports: the installed binary opens nothing in the source tree
   nlohmann-json3-dev zlib1g-dev
   openmpi-bin libopenmpi-dev  # mpirun -np N skillagent train (optional at build time)
   clang libomp-dev  # the sanitized build (ASan + UBSan + libFuzzer's coverage, OpenMP): scripts/configure_sanitized.sh
