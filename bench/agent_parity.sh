@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bit-identity proof of a refactor (issue 10: the skill agent moved into skills/): runs the same
+# Bit-identity proof of a refactor (e.g. moving the skill agent into skills/): runs the same
 # evaluations and short trainings with two skillagent binaries and compares every output.
 #
 #   bench/agent_parity.sh BEFORE AFTER        # each a skillagent binary or a build dir

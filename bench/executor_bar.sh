@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The executor's quality bar (issue 10) in one command: runs every task file on every robot with
+# The executor's quality bar in one command: runs every task file on every robot with
 # every agent kind, the trained policies in their training envs at the same demonstration errors,
 # the one-trial speed runs and the hardware-independence grep, then prints markdown tables that can
 # be pasted into the README. A benchmark, never part of the test suite.
@@ -73,7 +73,7 @@ for t in $tasks; do
   done
 done
 
-# 1b. The pick-and-place demonstrations (issue 11): classical skills only (pick, bring, place),
+# 1b. The pick-and-place demonstrations: classical skills only (pick, bring, place),
 # so one agent kind; judged by the scenes' verdicts.
 pick_place_tasks="place_on_plate shelf_sequence throw_away"
 for t in $pick_place_tasks; do
@@ -183,7 +183,7 @@ def top_failures(d, n=3):
         s += "; (+%d kinds)" % (len(items) - n)
     return s or "none"
 
-print("## Executor quality bar (issue 10)\n")
+print("## Executor quality bar\n")
 print("Machine: %s CPUs (`nproc`); `uptime` at the start: %s; at the end: %s" %
       (ncpu, load0.strip(), load1.strip()))
 print("Tree: %s%s; binary `%s`; script wall time %s s.\n" %

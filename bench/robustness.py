@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Robustness table of a skill agent (issue 12): the trained policy and the classical controller on
+"""Robustness table of a skill agent: the trained policy and the classical controller on
 the same episodes, beyond the default randomisation, in two sweeps:
 
 - demonstration error: the error angle fixed at values up to 1.7x the env config's range

@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Trains PR-PR, RV-RV and PC1-PC1 (and the paper's direction-only PR-PR / RV-RV variants) for
 # seeds 1 2 3 with the default configs, evaluates each trained policy and the classical baseline
-# on 500 episodes of eval seed 12345, and prints a table (issue 3's quality bar). A benchmark,
+# on 500 episodes of eval seed 12345, and prints a table (the training quality bar). A benchmark,
 # not a test: it takes (skills x seeds) training runs. It is the sweep configs/sweeps/quality_bar.yaml
 # (`skillagent sweep`, docs/training.md); RANKS=N spreads its 15 jobs over N MPI ranks.
 #   bench/train_all.sh [BUILD_DIR] [THREADS]
 #   RANKS=2 bench/train_all.sh build 1      # 2 ranks x 1 thread
 #   SEEDS="1 2" EPISODES=100 replace the sweep's seeds and evaluation episodes.
 #   RETRAIN=0 keeps finished runs (a finished job is not rerun); by default they are retrained.
-# Then the robustness tables (issue 12, bench/robustness.py): each skill's trained seeds beside the
+# Then the robustness tables (bench/robustness.py): each skill's trained seeds beside the
 # classical controller on the same episodes, over demonstration errors to 1.7x the default range
 # and physics beyond the trained ranges. ROBUST_EPISODES=N per row (default 100); ROBUSTNESS=0
 # skips them.

@@ -82,7 +82,7 @@ void Run(const Opts& o) {
     return rates;
   };
   // float32 (ppo.learner_precision: float32, PyTorch's precision) first, then float64 (the
-  // trainer's default: the session-5 learner).
+  // trainer's float64 path).
   const std::vector<double> rates = measure(LearnerPrecision::kFloat32);
   std::vector<double> sorted = rates;
   std::sort(sorted.begin(), sorted.end());

@@ -1,4 +1,4 @@
-// The video of `skillagent run --video F.mp4` (issue 10, section 6): trial 0 rendered headless with
+// The video of `skillagent run --video F.mp4` (paper section 6): trial 0 rendered headless with
 // the project's offscreen renderer (render/), raw RGB frames piped to ffmpeg, key frames as PNG.
 //
 // Recording and rendering are split: the executor's on_physics_step hook runs on the trial's

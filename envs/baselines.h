@@ -1,4 +1,4 @@
-// The controllers every policy is compared with (issue 2): open-loop (follow the demonstrated
+// The controllers every policy is compared with: open-loop (follow the demonstrated
 // direction), classical admittance for PR-PR / RV-RV (turn c with the reaction force orthogonal to
 // the motion and yield laterally in proportion to it; direction-only: turn c alone), and a PI force
 // controller on d_n for PC1-PC1. They read the same observation and emit the same normalised

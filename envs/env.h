@@ -30,7 +30,7 @@ struct StepResult {
 };
 
 /// Per-episode metrics every env reports (some fields are env specific and NaN elsewhere).
-/// PC1-PC1's settled-error metric skips this many control steps (issue 12: the PI's error is all
+/// PC1-PC1's settled-error metric skips this many control steps (the PI's error is all
 /// in its first 20 steps; the metric shows what happens after).
 constexpr int kSettleSteps = 20;
 

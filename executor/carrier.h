@@ -1,4 +1,4 @@
-// Carrying the hand (issue 10, section 4): each control step a world hand target -> IK tracking
+// Carrying the hand (paper section 4): each control step a world hand target -> IK tracking
 // (robots/) -> joint targets interpolated over the physics substeps -> the robot's joint PD
 // (MJCF gains x joint_pd.gain_scale) with feed-forward gravity compensation on the robot's dofs
 // (MuJoCo 2.2.2 has no gravcomp: qfrc_applied = qfrc_bias between mj_step1 and mj_step2). The

@@ -1,4 +1,4 @@
-// The task's plan, checked before execution (issue 24): from a task model, a robot and the scene's
+// The task's plan, checked before execution: from a task model, a robot and the scene's
 // placement, every pose the hand must reach (pre-grasp, approach, the drawer's travel, the
 // door's arc, the wipe's strip, every bring via-point, place, release and retreat), derived by
 // the same functions the run uses to command the hand (below: the run calls them too), and

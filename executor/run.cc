@@ -30,7 +30,7 @@ constexpr double kSettleS = 0.3;
 constexpr double kRestSpeedMps = 0.01;
 constexpr int kRestSteps = 10;
 constexpr double kReleaseSettleS = 3.0;
-// PC1-PC1: the settled error skips the start-up transient (issue 12's settled_rmse_n).
+// PC1-PC1: the settled error skips the start-up transient (settled_rmse_n).
 constexpr int kSettledFromStep = 20;
 // Steps beyond a contact skill's planned length before it times out.
 constexpr int kTimeoutMarginSteps = 30;

@@ -1,4 +1,4 @@
-// Running a task model on a robot (issue 10, section 5): each task's skill agent steps until its
+// Running a task model on a robot (paper section 5): each task's skill agent steps until its
 // termination from the skill library (goal, penalty) or a time-out, reporting a status per step;
 // the sequence stops at the first failure. Terminal variants reuse the trained policy of their
 // base skill with their own termination (OP-PR and PR-OP with PR-PR's, OR-RV with RV-RV's, paper

@@ -1,4 +1,4 @@
-// Task models (issue 10): a hardware-independent sequence of tasks, each a skill of the library
+// Task models (paper section 5): a hardware-independent sequence of tasks, each a skill of the library
 // (skills/taxonomy.h, by name or alias) or a hand operation (grasp / release), with its skill
 // parameters in the scene's world frame (metres, unit vectors). No joint, no robot: the same
 // file drives any robot the executor carries (docs/task-models.md).

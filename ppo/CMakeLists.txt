@@ -1,4 +1,4 @@
-# The PPO trainer (issue 3). The learner's kernels need AVX2/FMA or better to reach their
+# The PPO trainer. The learner's kernels need AVX2/FMA or better to reach their
 # throughput goal; SA_PPO_NATIVE compiles them for the build machine (-march=native).
 option(SA_PPO_NATIVE "Compile the PPO learner for the build machine's CPU (-march=native)" ON)
 

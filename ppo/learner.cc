@@ -617,7 +617,7 @@ class LearnerImpl final : public Learner::Impl {
 
 // kFloat64: the learner as it was before the float32 kernels (Eigen double GEMMs, column-major
 // activations, the project's double tanh), kept verbatim so that a float64 run trains the same
-// bits as every run before issue 12's float32 learner (and the committed policies stay
+// bits as every run before the float32 learner (and the committed policies stay
 // reproducible). Compiled with this file's flags (-ffp-contract=off: Eigen's packet code and its
 // scalar peel must not differ by an FMA, or the bits would depend on heap addresses).
 class LegacyImpl final : public Learner::Impl {

@@ -221,7 +221,7 @@ RunResult RunTraining(TrainConfig cfg, const EnvFactory& make_envs, const RunOpt
     wall_before = d.GetF64("run/wall_s");
     rollout_s = d.GetF64("run/rollout_s");
     learn_s = d.GetF64("run/learn_s");
-    if (d.Has("run/eval_s")) eval_s = d.GetF64("run/eval_s");  // checkpoints before session 11
+    if (d.Has("run/eval_s")) eval_s = d.GetF64("run/eval_s");  // checkpoints saved before eval_s was recorded
     sample_epochs = static_cast<int64_t>(d.GetU64("run/sample_epochs"));
     if (root) TrimProgress(csv_path, trainer.steps());
   } else if (!root) {

@@ -1,5 +1,5 @@
 <!--
-  Cabinet with one drawer: the PR-PR (drawer) scene of the skill executor (issue 10, section 3).
+  Cabinet with one drawer: the PR-PR (drawer) scene of the skill executor (paper section 3).
   MJCF for MuJoCo 2.2.2, included by the executor beside a robot (models/robots/*.xml) and a hand.
 
   Include contract (same for every file in models/scenes/, see docs/scenes.md):

@@ -1,6 +1,6 @@
 <!--
   Whiteboard with a marked strip and an eraser on its ledge: the PC1-PC1 (wipe) scene of the skill
-  executor (issue 10, section 3). MJCF for MuJoCo 2.2.2, included by the executor beside a robot
+  executor (paper section 3). MJCF for MuJoCo 2.2.2, included by the executor beside a robot
   (models/robots/*.xml) and a hand.
 
   Include contract (same for every file in models/scenes/, see docs/scenes.md):

@@ -23,7 +23,7 @@ target_compile_definitions(cli_precision_test PRIVATE
 sa_test(cli_residual_test residual_cli_test.cc LIBS sa_common)
 add_dependencies(cli_residual_test skillagent)
 
-# Issue 26. The numeric options' validator and the check that no numeric option lacks a range.
+# The numeric options' validator and the check that no numeric option lacks a range.
 sa_test(cli_options_test options_test.cc ${PROJECT_SOURCE_DIR}/cli/options_common.cc
   LIBS sa_common CLI11::CLI11)
 

@@ -1,5 +1,5 @@
 // Bad input through the command line: every case exits 2 and the message names the file (with
-// line and column), the key or the offending value. Issue 13, "Bad input". Commands run under
+// line and column), the key or the offending value. Commands run under
 // `timeout`, so a regression that hangs (a FIFO read, /dev/zero) fails instead of blocking.
 #include <fcntl.h>
 #include <gtest/gtest.h>

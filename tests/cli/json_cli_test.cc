@@ -1,6 +1,6 @@
 // `--json` output read back with sa::Json::Parse (common/json.h), and the list options split by
 // CLI11's delimiter (cli/verb.h AddNumberList): a bad item is refused naming the option and the
-// item. Issue 13, "Libraries over hand-written code".
+// item.
 #include <string>
 
 #include "common/json.h"

@@ -1,7 +1,7 @@
 // `--json -` writes the JSON document alone to stdout and every human-readable line (tables,
 // progress) to stderr, for every command that takes --json (DESIGN.md, "The command line"); the
 // whole of stdout must parse with sa::Json::Parse. `--json FILE` keeps the table on stdout.
-// The commands come from the program (`skillagent flags --json -`). Issue 26.
+// The commands come from the program (`skillagent flags --json -`).
 #include <algorithm>
 #include <set>
 #include <string>

@@ -2,7 +2,6 @@
 // range with exit 2 naming the flag; a value inside the range never crashes the command. The
 // flags and their ranges come from the program (`skillagent flags --json -`, which lists what
 // AddNumber / AddNumberList declared; main() refuses to start with an undeclared numeric option).
-// Issue 26.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>

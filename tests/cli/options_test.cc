@@ -1,7 +1,7 @@
 // The numeric options of cli/options_common.h: Bounded refuses what CLI::Range lets through
 // (NaN, a "-1" that CLI11 wraps around to 2^64 - 1, an octal "010"), and
 // UndeclaredNumericOptions finds a numeric option declared without its range, which makes
-// `skillagent` refuse to start (cli/main.cc). Issue 26.
+// `skillagent` refuse to start (cli/main.cc).
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Environment faults and real signals through the command line (issue 13): a read-only output
+// Environment faults and real signals through the command line: a read-only output
 // folder or a full disk is exit 1 with a message naming the path, and every earlier file of the
 // run stays as it was; SIGINT and SIGTERM sent to a training child save and exit 0, and the
 // resumed run equals an uninterrupted one bit for bit (with lr_schedule: linear and target_kl,

@@ -2,7 +2,7 @@
 // links, no permission, not a regular file (a directory) -- is exit 2 with a message naming the
 // path and the reason, for every file option: configs (--env, train's config, the sweep file),
 // policies (--policy), checkpoints (eval --checkpoint, export's input), task files (--task) and
-// robot files (--robot). Issue 26.
+// robot files (--robot).
 //
 // "No permission": root reads any file whatever its mode, so as root the command runs as the
 // unprivileged user 65534 (setpriv), the files in a mkdtemp folder under /tmp it can enter.

@@ -179,7 +179,7 @@ TEST(Evaluate, SameMetricsWhateverTheThreadCount) {
   }
 }
 
-// The expected physics (issue 2): classical control succeeds, open loop mostly fails.
+// The expected physics: classical control succeeds, open loop mostly fails.
 TEST(Baselines, ClassicalSucceedsWhereOpenLoopFails) {
   // Measured on these 40 episodes (seed 99), `skillagent eval --env configs/envs/<file>
   // --controller classical|open-loop --episodes 40 --seed 99 --json -`: the classical law's force

@@ -43,7 +43,7 @@ TEST(Pretrained, PoliciesLoadAndSucceed) {
 
 // A skill agent a user can trust holds beyond its default range: at 1.5x the env config's
 // demonstration error (PR-PR, RV-RV 22.5 deg; PC1-PC1 15 deg) each committed policy still
-// succeeds in >= 0.9 of the episodes (issue 12).
+// succeeds in >= 0.9 of the episodes.
 TEST(Pretrained, PoliciesHoldAtOneAndAHalfTimesTheirErrorRange) {
   for (const char* name : {"pr_pr", "rv_rv", "pc1_pc1"}) {
     const std::string root = SA_SOURCE_DIR;

@@ -1,4 +1,4 @@
-// Randomisation beyond the demonstration error (issue 12): the hand-coupling stiffness a robot
+// Randomisation beyond the demonstration error: the hand-coupling stiffness a robot
 // presents, the settled-error metric of the wipe, failures grouped by their condition.
 #include <gtest/gtest.h>
 

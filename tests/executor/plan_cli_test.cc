@@ -38,7 +38,7 @@ TEST_F(PlanCli, ReachableDrawerOnFetchIsExitZeroWithItsJson) {
   const sa::cli_test::Result r = Cli("plan " + Files("drawer", "fetch") + " --json " + json);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_LT(s, 2.0);  // issue 24's target for one task file and robot
+  EXPECT_LT(s, 2.0);  // the target for one task file and robot
   EXPECT_NE(r.out.find("reachable"), std::string::npos) << r.out;
   const sa::Json j = sa::ReadJsonFile(json);
   EXPECT_TRUE(j.at("reachable").AsBool());

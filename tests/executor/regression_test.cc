@@ -1,4 +1,4 @@
-// Executor regression tests (issue 26): the shipped task files on one robot over randomised
+// Executor regression tests: the shipped task files on one robot over randomised
 // trials with the committed policies (drawer, door, wipe) and the classical pick-and-place
 // skills, each success rate and force figure held near the value measured when the test was
 // written; the open-loop agent failing the drawer and the wipe; and the scene's verdicts (drawer
@@ -46,7 +46,7 @@ constexpr int kTrials = 20;
 #endif
 constexpr uint64_t kSeed = 2026;
 constexpr const char* kRobot = "ur5e";
-// A degraded force figure fails beyond this multiple of the one measured (issue 26).
+// A degraded force figure fails beyond this multiple of the one measured.
 constexpr double kForceSlack = 1.25;
 
 /// The figure measured over the 20 trials (plain build) or their first 5 (sanitizer build).

@@ -118,7 +118,7 @@ TEST(RunTasks, FirstTrialReproducesATrialOfALargerRun) {
   }
 }
 
-// The pick-and-place demonstrations (issue 11): the shipped task files succeed with the scene's
+// The pick-and-place demonstrations: the shipped task files succeed with the scene's
 // verdicts, and each verdict fails a demonstration that gets it wrong. No RL agent is involved
 // (pick, bring and place are classical skills), so the agent set is empty.
 std::string ReadFile(const std::string& path) {

@@ -1,4 +1,4 @@
-// kill -9 aimed at the write window (issue 13, "Crashes and signals"). A child process trains the
+// kill -9 aimed at the write window. A child process trains the
 // toy task into a run folder with SA_KILL_AT=N (common/kill_point.h): it dies by SIGKILL at the
 // N-th kill point it passes, for every N from 1 until a child finishes without dying. The kill
 // points lie inside every write (temporary file written, synced, renamed; a progress row half

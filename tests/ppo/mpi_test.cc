@@ -1,4 +1,4 @@
-// MPI data-parallel training and distributed sweeps through the `skillagent` command (issue 14):
+// MPI data-parallel training and distributed sweeps through the `skillagent` command:
 // a tiny RV-RV training under `mpirun --oversubscribe -np 2` (and 4) equals 1 rank x 2 threads
 // bit for bit; a run started on 2 ranks resumes on 1 (and the other way) to the unbroken run's
 // state; a sweep of 4 tiny jobs over 2 ranks gives the sequential table, and a second sweep reruns

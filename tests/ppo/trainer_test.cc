@@ -307,7 +307,7 @@ TEST(Run, EvaluatesFromStartStepsAndOnceAtTheEnd) {
 }
 
 // A checkpoint written before a config key existed resumes: the saved config is read again with
-// the key's default (eval.start_steps came in session 11), while a real difference still fails.
+// the key's default (e.g. eval.start_steps, added later), while a real difference still fails.
 TEST(Run, ResumesACheckpointSavedWithoutANewerKey) {
   TrainConfig c = ToyConfig();
   c.total_steps = 4 * 512;
